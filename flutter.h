@@ -684,6 +684,7 @@ FLUTTER_DEF int flutter_pk_method(const flutter_section *s, const flutter_option
 FLUTTER_DEF int flutter_pk_table(const flutter_section *s, const flutter_options *o, const double *speeds,
                                  int n, flutter_mode *modes);
 
+FLUTTER_DEF int flutter_divergence(const flutter_section *s, const flutter_options *o, flutter_point *out);
 FLUTTER_DEF int flutter_isa(double altitude_m, flutter_atmosphere *out);
 FLUTTER_DEF int flutter_wing_section(const flutter_wing *w, double rho, flutter_section *s);
 FLUTTER_DEF int flutter_match_point(const flutter_wing *w, double altitude_m, const flutter_options *o,
@@ -711,6 +712,8 @@ FLUTTER_DEF int flutter_modal_pk_method(const flutter_modal *m, const flutter_op
                                         flutter_modal_point *out);
 FLUTTER_DEF int flutter_modal_pk_crossings(const flutter_modal *m, const flutter_options *o,
                                            flutter_modal_point *out, int capacity, int *count);
+FLUTTER_DEF int flutter_modal_divergence(const flutter_modal *m, const flutter_options *o,
+                                         flutter_modal_point *out);
 
 #ifdef __cplusplus
 }
@@ -785,6 +788,7 @@ extern "C" {
 #define FLTI_V_LO 1e-6
 #define FLTI_V_HI 1e6
 #define FLTI_EULER_GAMMA 0.57721566490153286061
+#define FLTI_NMAX FLUTTER_MAX_MODES
 
 /* ------------------------------------------------------------------------ */
 /* Complex helpers                                                          */
@@ -889,6 +893,1525 @@ FLUTTER_DEF const char *flutter_strerror(int status)
     }
 }
 
+/* ------------------------------------------------------------------------ */
+/* Options and the aerodynamic coefficients                                 */
+/* ------------------------------------------------------------------------ */
+
+/* Options with every default filled in and every field checked. */
+typedef struct flt_opts {
+    int theodorsen, k_points, max_iter, p_aero, v_points, compressibility;
+    double g, k_min, k_max, tol, v_min, v_max, mach;
+    double inv_beta;          /* 1/sqrt(1 - M^2) with Prandtl-Glauert, else 1 */
+    double log_k_max, log_k_step;  /* the log-spaced k grid */
+    flutter_aero_fn aero;
+    void *aero_user;
+} flt_opts;
+
+static void flt_options_zero(flutter_options *z)
+{
+    z->theodorsen = 0; z->g = 0.0; z->k_min = 0.0; z->k_max = 0.0;
+    z->k_points = 0; z->tol = 0.0; z->max_iter = 0;
+    z->p_aero = 0; z->v_min = 0.0; z->v_max = 0.0; z->v_points = 0;
+    z->compressibility = 0; z->mach = 0.0; z->aero = 0; z->aero_user = 0;
+}
+
+static int flt_resolve_options(const flutter_options *o, flt_opts *r)
+{
+    flutter_options z;
+    if (!o) {
+        flt_options_zero(&z);
+        o = &z;
+    }
+    if (o->theodorsen != FLUTTER_THEODORSEN_EXACT && o->theodorsen != FLUTTER_THEODORSEN_APPROX)
+        return FLUTTER_EINVAL;
+    if (!flt_finite(o->g) || !flt_finite(o->k_min) || !flt_finite(o->k_max) || !flt_finite(o->tol))
+        return FLUTTER_EINVAL;
+    r->theodorsen = o->theodorsen;
+    r->g = o->g;
+    r->k_min = o->k_min == 0.0 ? 0.001 : o->k_min;
+    r->k_max = o->k_max == 0.0 ? 1.0 : o->k_max;
+    if (!(r->k_min >= FLTI_K_FLOOR) || !(r->k_max <= 1e3) || !(r->k_min < r->k_max)) return FLUTTER_EINVAL;
+    r->k_points = o->k_points == 0 ? 200 : o->k_points;
+    if (r->k_points < 2 || r->k_points > 100000) return FLUTTER_EINVAL;
+    r->log_k_max = FLUTTER_LOG(r->k_max);
+    r->log_k_step = (FLUTTER_LOG(r->k_min) - r->log_k_max) / (double)r->k_points;
+    r->tol = o->tol == 0.0 ? 1e-12 : o->tol;
+    if (!(r->tol >= 1e-15) || !(r->tol <= 1e-3)) return FLUTTER_EINVAL;
+    r->max_iter = o->max_iter == 0 ? 200 : o->max_iter;
+    if (r->max_iter < 1 || r->max_iter > 10000) return FLUTTER_EINVAL;
+    if (o->p_aero != FLUTTER_P_QUASI_STEADY && o->p_aero != FLUTTER_P_STEADY) return FLUTTER_EINVAL;
+    r->p_aero = o->p_aero;
+    if (!flt_finite(o->v_min) || !flt_finite(o->v_max)) return FLUTTER_EINVAL;
+    r->v_min = o->v_min == 0.0 ? 0.05 : o->v_min;
+    r->v_max = o->v_max == 0.0 ? 10.0 : o->v_max;
+    if (!flt_speed_ok(r->v_min) || !flt_speed_ok(r->v_max) || !(r->v_min < r->v_max)) return FLUTTER_EINVAL;
+    r->v_points = o->v_points == 0 ? 200 : o->v_points;
+    if (r->v_points < 2 || r->v_points > 100000) return FLUTTER_EINVAL;
+    if (o->compressibility != FLUTTER_INCOMPRESSIBLE && o->compressibility != FLUTTER_PRANDTL_GLAUERT)
+        return FLUTTER_EINVAL;
+    r->compressibility = o->compressibility;
+    if (!flt_finite(o->mach) || !(o->mach >= 0.0)) return FLUTTER_EINVAL;
+    if (o->compressibility == FLUTTER_PRANDTL_GLAUERT && !(o->mach < 1.0)) return FLUTTER_EINVAL;
+    r->mach = o->mach;
+    r->inv_beta = o->compressibility == FLUTTER_PRANDTL_GLAUERT ? 1.0 / FLUTTER_SQRT(1.0 - o->mach * o->mach)
+                                                               : 1.0;
+    r->aero = o->aero;
+    r->aero_user = o->aero_user;
+    return FLUTTER_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* Complex dense linear algebra, n <= FLUTTER_MAX_MODES, on the stack       */
+/* ------------------------------------------------------------------------ */
+
+static double flt_abs1(flutter_complex z) { return FLUTTER_FABS(z.re) + FLUTTER_FABS(z.im); }
+static flutter_complex flt_conj(flutter_complex z) { return flt_c(z.re, -z.im); }
+
+/* LU factorisation with partial pivoting, in place. 0 if exactly singular. */
+static int flt_lu(int n, flutter_complex *A, int *piv)
+{
+    int i, j, k;
+    for (k = 0; k < n; ++k) {
+        int p = k;
+        double best = flt_abs1(A[k * n + k]);
+        for (i = k + 1; i < n; ++i)
+            if (flt_abs1(A[i * n + k]) > best) { best = flt_abs1(A[i * n + k]); p = i; }
+        piv[k] = p;
+        if (best == 0.0) return 0;
+        if (p != k)
+            for (j = 0; j < n; ++j) {
+                flutter_complex t = A[k * n + j];
+                A[k * n + j] = A[p * n + j];
+                A[p * n + j] = t;
+            }
+        for (i = k + 1; i < n; ++i) {
+            flutter_complex l = flt_div(A[i * n + k], A[k * n + k]);
+            A[i * n + k] = l;
+            for (j = k + 1; j < n; ++j) A[i * n + j] = flt_sub(A[i * n + j], flt_mul(l, A[k * n + j]));
+        }
+    }
+    return 1;
+}
+
+static void flt_lu_solve(int n, const flutter_complex *LU, const int *piv, flutter_complex *x)
+{
+    int i, j;
+    for (i = 0; i < n; ++i)
+        if (piv[i] != i) {
+            flutter_complex t = x[i];
+            x[i] = x[piv[i]];
+            x[piv[i]] = t;
+        }
+    for (i = 1; i < n; ++i)
+        for (j = 0; j < i; ++j) x[i] = flt_sub(x[i], flt_mul(LU[i * n + j], x[j]));
+    for (i = n - 1; i >= 0; --i) {
+        for (j = i + 1; j < n; ++j) x[i] = flt_sub(x[i], flt_mul(LU[i * n + j], x[j]));
+        x[i] = flt_div(x[i], LU[i * n + i]);
+    }
+}
+
+/* X = LU^{-1} B, column by column, in place in B. */
+static void flt_lu_solve_matrix(int n, const flutter_complex *LU, const int *piv, flutter_complex *B)
+{
+    flutter_complex col[FLTI_NMAX];
+    int i, j;
+    for (j = 0; j < n; ++j) {
+        for (i = 0; i < n; ++i) col[i] = B[i * n + j];
+        flt_lu_solve(n, LU, piv, col);
+        for (i = 0; i < n; ++i) B[i * n + j] = col[i];
+    }
+}
+
+/* Cholesky test: 1 if the real n x n matrix is symmetric positive definite. */
+static int flt_spd(int n, const double *A)
+{
+    double L[FLTI_NMAX * FLTI_NMAX], scale = 0.0;
+    int i, j, k;
+    for (i = 0; i < n * n; ++i) {
+        if (!flt_finite(A[i])) return 0;
+        if (FLUTTER_FABS(A[i]) > scale) scale = FLUTTER_FABS(A[i]);
+    }
+    for (i = 0; i < n; ++i)
+        for (j = 0; j < i; ++j)
+            if (FLUTTER_FABS(A[i * n + j] - A[j * n + i]) > 1e-12 * scale) return 0;
+    for (j = 0; j < n; ++j) {
+        double d = A[j * n + j];
+        for (k = 0; k < j; ++k) d -= L[j * n + k] * L[j * n + k];
+        if (!(d > 1e-14 * scale)) return 0;
+        L[j * n + j] = FLUTTER_SQRT(d);
+        for (i = j + 1; i < n; ++i) {
+            double t = A[i * n + j];
+            for (k = 0; k < j; ++k) t -= L[i * n + k] * L[j * n + k];
+            L[i * n + j] = t / L[j * n + j];
+        }
+    }
+    return 1;
+}
+
+/* Balancing (Parlett and Reinsch 1969, as EISPACK's cbal), a similarity
+   that leaves the eigenvalues alone. First permutations: a row (column)
+   whose off-diagonal entries in the active block are all zero isolates its
+   diagonal entry as an eigenvalue, and is moved to the bottom (top), until
+   none is left; a permuted triangular matrix comes out triangular. Then on
+   the remaining block D^-1 A D, D diagonal powers of 2 (exact in binary
+   floating point), until each row and column have comparable norms. QR's
+   backward error is eps times the norm, so a badly scaled A (entries 1e138
+   beside 1e-160) has its eigenvalues found to the balanced norm, not the
+   raw one. At most 64 scaling sweeps; D kept within 2^+-500 a step. */
+static void flt_swap_rc(int n, flutter_complex *A, int i, int j)
+{
+    int k;
+    if (i == j) return;
+    for (k = 0; k < n; ++k) {
+        flutter_complex t = A[i * n + k];
+        A[i * n + k] = A[j * n + k];
+        A[j * n + k] = t;
+    }
+    for (k = 0; k < n; ++k) {
+        flutter_complex t = A[k * n + i];
+        A[k * n + i] = A[k * n + j];
+        A[k * n + j] = t;
+    }
+}
+
+static void flt_balance(int n, flutter_complex *A)
+{
+    int i, j, sweep, done = 0, lo = 0, hi = n - 1, found = 1;
+    while (found && hi > 0) {   /* rows with nothing off the diagonal: down */
+        found = 0;
+        for (j = hi; j >= 0 && !found; --j) {
+            for (i = 0; i <= hi; ++i)
+                if (i != j && (A[j * n + i].re != 0.0 || A[j * n + i].im != 0.0)) break;
+            if (i > hi) {
+                flt_swap_rc(n, A, j, hi);
+                --hi;
+                found = 1;
+            }
+        }
+    }
+    found = 1;
+    while (found && lo < hi) {  /* columns with nothing off the diagonal: left */
+        found = 0;
+        for (j = lo; j <= hi && !found; ++j) {
+            for (i = lo; i <= hi; ++i)
+                if (i != j && (A[i * n + j].re != 0.0 || A[i * n + j].im != 0.0)) break;
+            if (i > hi) {
+                flt_swap_rc(n, A, j, lo);
+                ++lo;
+                found = 1;
+            }
+        }
+    }
+    for (sweep = 0; sweep < 64 && !done; ++sweep) {
+        done = 1;
+        for (i = lo; i <= hi; ++i) {
+            double c = 0.0, r = 0.0, f = 1.0, g, t;
+            for (j = lo; j <= hi; ++j) {
+                if (j == i) continue;
+                c += flt_abs1(A[j * n + i]);
+                r += flt_abs1(A[i * n + j]);
+            }
+            if (c == 0.0 || r == 0.0) continue;
+            t = c + r;
+            g = r / 2.0;
+            while (c < g && f < 1e150) { f *= 2.0; c *= 4.0; }
+            g = r * 2.0;
+            while (c >= g && f > 1e-150) { f /= 2.0; c /= 4.0; }
+            if ((c + r) / f < 0.95 * t) {
+                done = 0;
+                for (j = 0; j < n; ++j) {
+                    A[i * n + j] = flt_scale(A[i * n + j], 1.0 / f);
+                    A[j * n + i] = flt_scale(A[j * n + i], f);
+                }
+            }
+        }
+    }
+}
+
+/* Eigenvalues of a general complex matrix: balancing, Householder reduction
+   to upper Hessenberg form, then single-shift QR with Wilkinson shifts,
+   deflation on negligible subdiagonals, and an exceptional shift after 10
+   and 20 sweeps without one. At most 30 n sweeps in all. */
+static int flt_eig(int n, flutter_complex *H, flutter_complex *lambda)
+{
+    int i, j, k, hi, it = 0, total = 0;
+    double norm = 0.0;
+    FLUTTER_ASSERT(n >= 1 && n <= FLTI_NMAX);
+    for (i = 0; i < n * n; ++i)
+        if (!flt_cfinite(H[i])) return FLUTTER_EINVAL;
+    flt_balance(n, H);
+    for (i = 0; i < n * n; ++i)
+        if (flt_abs1(H[i]) > norm) norm = flt_abs1(H[i]);
+    for (k = 0; k + 2 < n; ++k) {
+        flutter_complex v[FLTI_NMAX], alpha;
+        double xn = 0.0, vn = 0.0, x0, sc = 0.0;
+        int len = n - k - 1;
+        /* the reflector depends only on the column's direction: scaled by
+           its largest entry, its norm can neither underflow (entries near
+           1e-160 have subnormal squares) nor overflow */
+        for (i = 0; i < len; ++i) {
+            double m = flt_abs1(H[(k + 1 + i) * n + k]);
+            if (m > sc) sc = m;
+        }
+        if (sc == 0.0) continue;
+        for (i = 0; i < len; ++i) {
+            v[i] = flt_c(H[(k + 1 + i) * n + k].re / sc, H[(k + 1 + i) * n + k].im / sc);
+            xn += v[i].re * v[i].re + v[i].im * v[i].im;
+        }
+        xn = FLUTTER_SQRT(xn);
+        x0 = flt_abs(v[0]);
+        alpha = x0 == 0.0 ? flt_c(-xn, 0.0) : flt_scale(v[0], -xn / x0);
+        v[0] = flt_sub(v[0], alpha);
+        for (i = 0; i < len; ++i) vn += v[i].re * v[i].re + v[i].im * v[i].im;
+        if (vn == 0.0) continue;
+        vn = 1.0 / FLUTTER_SQRT(vn);
+        for (i = 0; i < len; ++i) v[i] = flt_scale(v[i], vn);
+        /* H = (I - 2 v v^H) H (I - 2 v v^H) on rows and columns k+1.. */
+        for (j = 0; j < n; ++j) {
+            flutter_complex t = flt_c(0.0, 0.0);
+            for (i = 0; i < len; ++i) t = flt_add(t, flt_mul(flt_conj(v[i]), H[(k + 1 + i) * n + j]));
+            t = flt_scale(t, 2.0);
+            for (i = 0; i < len; ++i) H[(k + 1 + i) * n + j] = flt_sub(H[(k + 1 + i) * n + j], flt_mul(v[i], t));
+        }
+        for (j = 0; j < n; ++j) {
+            flutter_complex t = flt_c(0.0, 0.0);
+            for (i = 0; i < len; ++i) t = flt_add(t, flt_mul(H[j * n + k + 1 + i], v[i]));
+            t = flt_scale(t, 2.0);
+            for (i = 0; i < len; ++i)
+                H[j * n + k + 1 + i] = flt_sub(H[j * n + k + 1 + i], flt_mul(t, flt_conj(v[i])));
+        }
+        for (i = 2; i <= len; ++i) H[(k + i) * n + k] = flt_c(0.0, 0.0);
+    }
+    hi = n - 1;
+    while (hi >= 0) {
+        int l;
+        flutter_complex mu, cs[FLTI_NMAX];
+        double cc[FLTI_NMAX];
+        if (hi == 0) { lambda[0] = H[0]; break; }
+        for (l = hi; l > 0; --l) {
+            double s = flt_abs1(H[l * n + l]) + flt_abs1(H[(l - 1) * n + l - 1]);
+            if (s == 0.0) s = norm;
+            if (flt_abs1(H[l * n + l - 1]) <= DBL_EPSILON * s) { H[l * n + l - 1] = flt_c(0.0, 0.0); break; }
+        }
+        if (l == hi) { lambda[hi] = H[hi * n + hi]; --hi; it = 0; continue; }
+        if (++total > 30 * n) return FLUTTER_ENOCONV;
+        ++it;
+        if (it == 10 || it == 20) {
+            mu = flt_add(H[hi * n + hi], flt_c(0.75 * flt_abs1(H[hi * n + hi - 1]), 0.0));
+        } else {
+            /* Wilkinson: the eigenvalue of the trailing 2 x 2 nearer its corner */
+            flutter_complex a = H[(hi - 1) * n + hi - 1], b = H[(hi - 1) * n + hi];
+            flutter_complex c = H[hi * n + hi - 1], d = H[hi * n + hi];
+            flutter_complex h = flt_scale(flt_sub(a, d), 0.5);
+            flutter_complex disc = flt_sqrt(flt_add(flt_mul(h, h), flt_mul(b, c)));
+            flutter_complex m1 = flt_add(flt_scale(flt_add(a, d), 0.5), disc);
+            flutter_complex m2 = flt_sub(flt_scale(flt_add(a, d), 0.5), disc);
+            mu = flt_abs1(flt_sub(m1, d)) <= flt_abs1(flt_sub(m2, d)) ? m1 : m2;
+        }
+        for (i = l; i <= hi; ++i) H[i * n + i] = flt_sub(H[i * n + i], mu);
+        for (k = l; k < hi; ++k) {
+            flutter_complex x = H[k * n + k], y = H[(k + 1) * n + k], s;
+            /* |(x, y)| by the scaled modulus, so that tiny entries keep the
+               rotation unitary */
+            double ax = flt_abs(x), r = flt_abs(flt_c(ax, flt_abs(y))), c;
+            if (r == 0.0) { c = 1.0; s = flt_c(0.0, 0.0); }
+            else if (ax == 0.0) { c = 0.0; s = flt_c(y.re / r, -y.im / r); }
+            else {
+                /* divisions, not reciprocals: 1/r overflows for subnormal r */
+                flutter_complex ph = flt_c(x.re / ax, x.im / ax), yr = flt_c(y.re / r, -y.im / r);
+                c = ax / r;
+                s = flt_mul(ph, yr);
+            }
+            cc[k] = c;
+            cs[k] = s;
+            for (j = k; j <= hi; ++j) {
+                flutter_complex u = H[k * n + j], w = H[(k + 1) * n + j];
+                H[k * n + j] = flt_add(flt_scale(u, c), flt_mul(s, w));
+                H[(k + 1) * n + j] = flt_sub(flt_scale(w, c), flt_mul(flt_conj(s), u));
+            }
+        }
+        for (k = l; k < hi; ++k) {
+            int top = k + 2 < hi ? k + 2 : hi;
+            for (i = l; i <= top; ++i) {
+                flutter_complex u = H[i * n + k], w = H[i * n + k + 1];
+                H[i * n + k] = flt_add(flt_scale(u, cc[k]), flt_mul(w, flt_conj(cs[k])));
+                H[i * n + k + 1] = flt_sub(flt_scale(w, cc[k]), flt_mul(u, cs[k]));
+            }
+        }
+        for (i = l; i <= hi; ++i) H[i * n + i] = flt_add(H[i * n + i], mu);
+    }
+    for (i = 0; i < n; ++i)
+        if (!flt_cfinite(lambda[i])) return FLUTTER_ENOCONV;
+    return FLUTTER_OK;
+}
+
+FLUTTER_DEF int flutter_eigenvalues(int n, const flutter_complex *A, flutter_complex *lambda)
+{
+    flutter_complex H[FLTI_NMAX * FLTI_NMAX];
+    int i;
+    if (!A || !lambda || n < 1 || n > FLTI_NMAX) return FLUTTER_EINVAL;
+    for (i = 0; i < n * n; ++i) H[i] = A[i];
+    return flt_eig(n, H, lambda);
+}
+
+/* A null vector of the nearly singular B = A - lambda I (destroyed) by two
+   steps of inverse iteration; zero pivots are nudged. */
+static void flt_nullvec(int n, flutter_complex *B, flutter_complex *v)
+{
+    int piv[FLTI_NMAX], i, j, k, step;
+    double norm = 0.0;
+    for (i = 0; i < n * n; ++i)
+        if (flt_abs1(B[i]) > norm) norm = flt_abs1(B[i]);
+    if (norm == 0.0) norm = 1.0;
+    /* LU with pivoting; a zero pivot becomes eps * norm */
+    for (k = 0; k < n; ++k) {
+        int p = k;
+        double best = flt_abs1(B[k * n + k]);
+        for (i = k + 1; i < n; ++i)
+            if (flt_abs1(B[i * n + k]) > best) { best = flt_abs1(B[i * n + k]); p = i; }
+        piv[k] = p;
+        if (p != k)
+            for (j = 0; j < n; ++j) {
+                flutter_complex t = B[k * n + j];
+                B[k * n + j] = B[p * n + j];
+                B[p * n + j] = t;
+            }
+        if (flt_abs1(B[k * n + k]) < DBL_EPSILON * norm) B[k * n + k] = flt_c(DBL_EPSILON * norm, 0.0);
+        for (i = k + 1; i < n; ++i) {
+            flutter_complex l = flt_div(B[i * n + k], B[k * n + k]);
+            B[i * n + k] = l;
+            for (j = k + 1; j < n; ++j) B[i * n + j] = flt_sub(B[i * n + j], flt_mul(l, B[k * n + j]));
+        }
+    }
+    for (i = 0; i < n; ++i) v[i] = flt_c(1.0, 0.1 * (double)i);
+    for (step = 0; step < 2; ++step) {
+        double s = 0.0;
+        flt_lu_solve(n, B, piv, v);
+        for (i = 0; i < n; ++i) s += v[i].re * v[i].re + v[i].im * v[i].im;
+        s = s > 0.0 && flt_finite(s) ? 1.0 / FLUTTER_SQRT(s) : 1.0;
+        for (i = 0; i < n; ++i) v[i] = flt_scale(v[i], s);
+    }
+}
+
+/* Modal assurance criterion |u^H v|^2 / (|u|^2 |v|^2). */
+static double flt_mac(int n, const flutter_complex *u, const flutter_complex *v)
+{
+    flutter_complex d = flt_c(0.0, 0.0);
+    double uu = 0.0, vv = 0.0;
+    int i;
+    for (i = 0; i < n; ++i) {
+        d = flt_add(d, flt_mul(flt_conj(u[i]), v[i]));
+        uu += u[i].re * u[i].re + u[i].im * u[i].im;
+        vv += v[i].re * v[i].re + v[i].im * v[i].im;
+    }
+    return uu > 0.0 && vv > 0.0 ? (d.re * d.re + d.im * d.im) / (uu * vv) : 0.0;
+}
+
+/* ------------------------------------------------------------------------ */
+/* Shared numerics: Brent, the grids, the crossing collector                */
+/* ------------------------------------------------------------------------ */
+
+/* Brent's bracketed root finder (Brent 1973, "zeroin") on f(x) = 0 with
+   f(a), f(b) of opposite signs; relative tolerance tol in x. */
+typedef int (*flt_fn)(void *user, double x, double *fx);
+
+static int flt_brent(flt_fn f, void *user, double a, double b, double fa, double fb,
+                     double tol, int max_iter, double *root)
+{
+    double c = a, fc = fa, d = b - a, e = d;
+    int it, st;
+    for (it = 0; it < max_iter; ++it) {
+        double tol1, m, p, q, rr, s;
+        if ((fb > 0.0) == (fc > 0.0)) { c = a; fc = fa; d = b - a; e = d; }
+        if (FLUTTER_FABS(fc) < FLUTTER_FABS(fb)) {
+            a = b; b = c; c = a;
+            fa = fb; fb = fc; fc = fa;
+        }
+        tol1 = 2.0 * DBL_EPSILON * FLUTTER_FABS(b) + 0.5 * tol * FLUTTER_FABS(b);
+        m = 0.5 * (c - b);
+        if (FLUTTER_FABS(m) <= tol1 || fb == 0.0) { *root = b; return FLUTTER_OK; }
+        if (FLUTTER_FABS(e) >= tol1 && FLUTTER_FABS(fa) > FLUTTER_FABS(fb)) {
+            s = fb / fa;
+            if (a == c) {             /* secant: the text's interpolation on g */
+                p = 2.0 * m * s;
+                q = 1.0 - s;
+            } else {                  /* inverse quadratic */
+                q = fa / fc;
+                rr = fb / fc;
+                p = s * (2.0 * m * q * (q - rr) - (b - a) * (rr - 1.0));
+                q = (q - 1.0) * (rr - 1.0) * (s - 1.0);
+            }
+            if (p > 0.0) q = -q; else p = -p;
+            if (2.0 * p < 3.0 * m * q - FLUTTER_FABS(tol1 * q) && p < FLUTTER_FABS(0.5 * e * q)) {
+                e = d;
+                d = p / q;
+            } else {
+                d = m; e = m;
+            }
+        } else {
+            d = m; e = m;
+        }
+        a = b; fa = fb;
+        b += FLUTTER_FABS(d) > tol1 ? d : (m > 0.0 ? tol1 : -tol1);
+        st = f(user, b, &fb);
+        if (st != FLUTTER_OK) return st;
+    }
+    return FLUTTER_ENOCONV;
+}
+
+/* Brent converges to a sign change whether it is a root or a jump: where
+   two branches swap inside a bracket, g jumps across o->g without crossing
+   it. A root has |f| at rounding level; a jump keeps it of the order of
+   the bracket's end values. */
+static int flt_is_root(double f, double f0, double f1)
+{
+    double m = FLUTTER_FABS(f0) > FLUTTER_FABS(f1) ? FLUTTER_FABS(f0) : FLUTTER_FABS(f1);
+    return FLUTTER_FABS(f) <= 1e-6 * m + 1e-14;
+}
+
+/* The log-spaced k grid of the K-method (j = 0 at k_max) and the uniform
+   speed grid of the p and p-k methods. */
+static double flt_sweep_k(const flt_opts *r, int j)
+{
+    if (j == 0) return r->k_max;
+    if (j == r->k_points) return r->k_min;
+    return FLUTTER_EXP(r->log_k_max + r->log_k_step * (double)j);
+}
+
+static double flt_sweep_v(const flt_opts *r, int j)
+{
+    return r->v_min + (r->v_max - r->v_min) * (double)j / (double)r->v_points;
+}
+
+/* The k -> 0 limit of aerodynamics that behave as Theodorsen's, f(k) =
+   f0 + a k ln k + b k + O(k^2 ln^2 k), from f at h, 2h, 4h (h = 2.5e-7:
+   relative error about 1e-11): f0 = f(h) - u ln h - v with
+   u = [(f4 - f2) - 2 (f2 - f1)] / (2 ln 2) = a h, v = (f2 - f1) - u (ln h + 2 ln 2) = b h. */
+#define FLTI_K_EXTRAP 2.5e-7
+
+static flutter_complex flt_extrap0(flutter_complex f1, flutter_complex f2, flutter_complex f4)
+{
+    const double ln2 = 0.69314718055994530942, L = -15.201804919084164;   /* ln 2.5e-7 */
+    flutter_complex u = flt_scale(flt_sub(flt_sub(f4, f2), flt_scale(flt_sub(f2, f1), 2.0)), 0.5 / ln2);
+    flutter_complex v = flt_sub(flt_sub(f2, f1), flt_scale(u, L + 2.0 * ln2));
+    return flt_sub(flt_sub(f1, flt_scale(u, L)), v);
+}
+
+#define FLTI_COARSE 16  /* the solvers' first pass takes every 16th grid point */
+
+/* A crossing as an engine finds it, in its model's units (section: V, Omega;
+   modal: U, omega), before it becomes a public point. */
+typedef struct flt_cross {
+    double speed, freq, k;
+    int branch, onset, divergence;
+} flt_cross;
+
+/* The crossing collector of every solver: the caller's buffer (section or
+   modal points, or none), kept sorted by speed and holding the capacity
+   lowest-speed crossings; the count of all; the lowest-speed onset. */
+typedef struct flt_sink {
+    flutter_point *pts;
+    flutter_modal_point *mpts;
+    int cap, count;
+    int have_best;
+    int unstable_start;   /* a branch needs more than the available damping at the start */
+    flt_cross best;
+} flt_sink;
+
+static void flt_sink_init(flt_sink *w)
+{
+    w->pts = 0;
+    w->mpts = 0;
+    w->cap = w->count = w->have_best = w->unstable_start = 0;
+    w->best.speed = w->best.freq = w->best.k = 0.0;
+    w->best.branch = w->best.onset = w->best.divergence = 0;
+}
+
+static void flt_point_from(const flt_cross *x, flutter_point *p)
+{
+    p->speed = x->speed;
+    p->freq = x->freq;
+    p->k = x->k;
+    p->branch = x->branch;
+    p->onset = x->onset;
+    p->divergence = x->divergence;
+}
+
+static void flt_modal_point_from(const flt_cross *x, flutter_modal_point *p)
+{
+    p->speed = x->speed;
+    p->omega = x->freq;
+    p->k = x->k;
+    p->mode = x->branch;
+    p->onset = x->onset;
+    p->divergence = x->divergence;
+}
+
+static double flt_sink_speed(const flt_sink *w, int i) { return w->pts ? w->pts[i].speed : w->mpts[i].speed; }
+
+static void flt_record(flt_sink *w, const flt_cross *x)
+{
+    int i, n;
+    if (x->onset && (!w->have_best || x->speed < w->best.speed)) {
+        w->best = *x;
+        w->have_best = 1;
+    }
+    if ((w->pts || w->mpts) && w->cap > 0) {
+        n = w->count < w->cap ? w->count : w->cap;
+        if (n == w->cap && !(x->speed < flt_sink_speed(w, n - 1))) { w->count++; return; }
+        if (n == w->cap) --n;
+        for (i = n; i > 0 && flt_sink_speed(w, i - 1) > x->speed; --i) {
+            if (w->pts) w->pts[i] = w->pts[i - 1];
+            else w->mpts[i] = w->mpts[i - 1];
+        }
+        if (w->pts) flt_point_from(x, &w->pts[i]);
+        else flt_modal_point_from(x, &w->mpts[i]);
+    }
+    w->count++;
+}
+
+/* The status of a crossings call: the count always; ESIZE only for a real
+   buffer that is too small (NULL with capacity 0 asks the count); then
+   EUNSTABLE if the search started unstable (the list is still there, but
+   its first onset is not the flutter speed), else OK or NO_FLUTTER. */
+static int flt_crossings_status(const flt_sink *w, int capacity, int have_buffer, int *count)
+{
+    *count = w->count;
+    if (have_buffer && w->count > capacity) return FLUTTER_ESIZE;
+    if (w->unstable_start) return FLUTTER_EUNSTABLE;
+    return w->count > 0 ? FLUTTER_OK : FLUTTER_NO_FLUTTER;
+}
+
+/* Orders the n roots z (and their derivatives dz, if not NULL) to follow
+   the predictions p: for two roots the pairing of least total squared
+   distance, for more the closest pair first. With p NULL (a sweep's start)
+   the order is by Re z falling, roots without a real frequency (Re z <= 0)
+   last: the lowest frequency first. */
+static int flt_z_valid(flutter_complex z) { return flt_cfinite(z) && z.re > 0.0; }
+
+static void flt_assign(int n, const flutter_complex *p, flutter_complex *z, flutter_complex *dz)
+{
+    flutter_complex oz[FLTI_NMAX], od[FLTI_NMAX];
+    int used_p[FLTI_NMAX], used_z[FLTI_NMAX], step, i, j, src[FLTI_NMAX];
+    FLUTTER_ASSERT(n >= 1 && n <= FLTI_NMAX);
+    if (n == 1) return;
+    if (!p) {
+        for (i = 0; i < n; ++i) src[i] = i;
+        for (i = 1; i < n; ++i) {
+            int t = src[i];
+            for (j = i; j > 0; --j) {
+                flutter_complex a = z[src[j - 1]], b = z[t];
+                int before = flt_z_valid(b) && (!flt_z_valid(a) || b.re > a.re);
+                if (!before) break;
+                src[j] = src[j - 1];
+            }
+            src[j] = t;
+        }
+    } else if (n == 2) {
+        int sw = flt_abs2(flt_sub(z[0], p[0])) + flt_abs2(flt_sub(z[1], p[1]))
+                 > flt_abs2(flt_sub(z[1], p[0])) + flt_abs2(flt_sub(z[0], p[1]));
+        src[0] = sw;
+        src[1] = 1 - sw;
+    } else {
+        for (i = 0; i < n; ++i) used_p[i] = used_z[i] = 0;
+        for (step = 0; step < n; ++step) {
+            int bi = 0, bj = 0;
+            double best = HUGE_VAL;
+            for (i = 0; i < n; ++i) {
+                if (used_p[i]) continue;
+                for (j = 0; j < n; ++j) {
+                    double d;
+                    if (used_z[j]) continue;
+                    d = flt_abs2(flt_sub(p[i], z[j]));
+                    if (!(d >= best)) { best = d; bi = i; bj = j; }
+                }
+            }
+            used_p[bi] = used_z[bj] = 1;
+            src[bi] = bj;
+        }
+    }
+    for (i = 0; i < n; ++i) {
+        oz[i] = z[src[i]];
+        if (dz) od[i] = dz[src[i]];
+    }
+    for (i = 0; i < n; ++i) {
+        z[i] = oz[i];
+        if (dz) dz[i] = od[i];
+    }
+}
+
+/* ------------------------------------------------------------------------ */
+/* The K-method engine                                                      */
+/* ------------------------------------------------------------------------ */
+/* Every K-method (section, modal, flap) is a model that gives, at reduced
+   frequency k, its n roots Y = (1 + i g) / speed^2 in its own speed unit
+   (the section's Y = k^2 X, a modal system's k^2 lambda / b^2), and if it
+   can their derivatives dY/dk. One sweep walks the log k grid from k_max,
+   follows the branches by continuity, bisects intervals in doubt, finds
+   where g = Im Y / Re Y crosses the available damping (and hidden pairs of
+   crossings around an extremum of g), refines each by Brent on the branch
+   and records it by speed. */
+typedef int (*flt_kroots_fn)(const void *model, double k, flutter_complex *Y, flutter_complex *dY);
+typedef void (*flt_krow_fn)(void *user, int j, double k, const flutter_complex *Y);
+
+typedef struct flt_kmodel {
+    const void *model;
+    flt_kroots_fn roots;
+    int n;
+    int deriv;        /* roots also gives dY/dk */
+    double g;         /* the damping whose crossings are sought */
+    double fscale;    /* freq = speed k fscale */
+} flt_kmodel;
+
+/* Sweep points live in slots of a workspace the caller sizes for its n:
+   three of history, eight pending far ends, one for refinements. */
+#define FLTI_KSLOTS 12
+#define FLTI_KTMP (FLTI_KSLOTS - 1)
+
+typedef struct flt_keng {
+    const flt_kmodel *m;
+    const flt_opts *r;
+    flt_sink *w;
+    flutter_complex *ws;   /* FLTI_KSLOTS * stride */
+    int stride;            /* n, or 2 n with derivatives */
+    double k[FLTI_KSLOTS];
+    int j[FLTI_KSLOTS];
+} flt_keng;
+
+static flutter_complex *flt_kY(const flt_keng *e, int s) { return e->ws + s * e->stride; }
+static flutter_complex *flt_kdY(const flt_keng *e, int s) { return e->m->deriv ? e->ws + s * e->stride + e->m->n : 0; }
+
+static int flt_keval(flt_keng *e, int s, int j)
+{
+    e->j[s] = j;
+    e->k[s] = flt_sweep_k(e->r, j);
+    return e->m->roots(e->m->model, e->k[s], flt_kY(e, s), flt_kdY(e, s));
+}
+
+/* g - (available damping) of a root, 0 where it has no real frequency */
+static double flt_kf(const flt_keng *e, flutter_complex Y)
+{
+    return flt_z_valid(Y) ? Y.im / Y.re - e->m->g : 0.0;
+}
+
+/* d(g)/dj along the grid index j (k = k_max e^(j log_k_step)) */
+static double flt_kdf(const flt_keng *e, double k, flutter_complex Y, flutter_complex dY)
+{
+    return (dY.im * Y.re - Y.im * dY.re) / (Y.re * Y.re) * k * e->r->log_k_step;
+}
+
+/* The root of one branch inside a bracket: the one nearest the straight
+   line between the bracket's ends, so that a refinement stays on it. */
+typedef struct flt_kbr {
+    flt_keng *e;
+    double k0, k1, kY;
+    flutter_complex Y0, Y1, Y;   /* ends, and the last root picked (at kY) */
+} flt_kbr;
+
+static int flt_kbr_root(flt_kbr *b, double k)
+{
+    flt_keng *e = b->e;
+    flutter_complex *Y = flt_kY(e, FLTI_KTMP), ref;
+    double t = (k - b->k0) / (b->k1 - b->k0), best = HUGE_VAL;
+    int i, st = e->m->roots(e->m->model, k, Y, flt_kdY(e, FLTI_KTMP));
+    if (st != FLUTTER_OK) return st;
+    ref = flt_add(b->Y0, flt_scale(flt_sub(b->Y1, b->Y0), t));
+    for (i = 0; i < e->m->n; ++i) {
+        double d = flt_abs2(flt_sub(Y[i], ref));
+        if (!(d >= best)) { best = d; b->Y = Y[i]; }
+    }
+    b->kY = k;
+    return FLUTTER_OK;
+}
+
+static int flt_kbr_f(void *user, double k, double *fx)
+{
+    flt_kbr *b = (flt_kbr *)user;
+    int st = flt_kbr_root(b, k);
+    if (st != FLUTTER_OK) return st;
+    if (!flt_z_valid(b->Y)) return FLUTTER_ENOCONV;
+    *fx = flt_kf(b->e, b->Y);
+    return FLUTTER_OK;
+}
+
+/* Refines the sign change of branch b's f between (k0, Y0, f0) on the high-k
+   side and (k1, Y1, f1), records it if it is a root (not a branch swap). */
+static int flt_krefine(flt_keng *e, int b, double k0, flutter_complex Y0, double f0, double k1,
+                       flutter_complex Y1, double f1)
+{
+    flt_kbr br;
+    flt_cross x;
+    double kr;
+    int st;
+    br.e = e; br.k0 = k0; br.k1 = k1; br.Y0 = Y0; br.Y1 = Y1; br.Y = Y1; br.kY = k1;
+    st = flt_brent(flt_kbr_f, &br, k0, k1, f0, f1, e->r->tol, e->r->max_iter, &kr);
+    if (st != FLUTTER_OK) return st;
+    /* Brent's last evaluation is usually at kr; otherwise evaluate there */
+    if (kr != br.kY && (st = flt_kbr_root(&br, kr)) != FLUTTER_OK) return st;
+    if (!flt_z_valid(br.Y)) return FLUTTER_ENOCONV;
+    if (!flt_is_root(flt_kf(e, br.Y), f0, f1)) return FLUTTER_OK;   /* a branch swap */
+    x.k = kr;
+    x.speed = 1.0 / FLUTTER_SQRT(br.Y.re);
+    x.freq = x.speed * kr * e->m->fscale;
+    x.branch = b;
+    /* Onset: g rises as k falls. Not "as the speed rises": speed = freq/k
+       can turn back along a branch (the p-k method confirms the onset). */
+    x.onset = f1 > f0;
+    x.divergence = 0;
+    flt_record(e->w, &x);
+    return FLUTTER_OK;
+}
+
+/* The largest s f (s = +1 or -1) of branch b on [k0, k1], by golden-section
+   search along the branch (to 1e-10 relative in k, at most 60 steps): an
+   extremum of g that may hide a pair of crossings inside one interval. */
+static int flt_kextremum(flt_keng *e, flt_kbr *br, double s, double *kx, double *fx, flutter_complex *Yx)
+{
+    const double gr = 0.38196601125010515;
+    double a = br->k0, b = br->k1, x1 = a + gr * (b - a), x2 = b - gr * (b - a), f1, f2;
+    flutter_complex Y1, Y2;
+    int it, st;
+    if ((st = flt_kbr_f(br, x1, &f1)) != FLUTTER_OK) return st;
+    Y1 = br->Y;
+    if ((st = flt_kbr_f(br, x2, &f2)) != FLUTTER_OK) return st;
+    Y2 = br->Y;
+    for (it = 0; it < 60 && FLUTTER_FABS(b - a) > 1e-10 * FLUTTER_FABS(a); ++it) {
+        if (s * f1 >= s * f2) {
+            b = x2; x2 = x1; f2 = f1; Y2 = Y1;
+            x1 = a + gr * (b - a);
+            if ((st = flt_kbr_f(br, x1, &f1)) != FLUTTER_OK) return st;
+            Y1 = br->Y;
+        } else {
+            a = x1; x1 = x2; f1 = f2; Y1 = Y2;
+            x2 = b - gr * (b - a);
+            if ((st = flt_kbr_f(br, x2, &f2)) != FLUTTER_OK) return st;
+            Y2 = br->Y;
+        }
+    }
+    (void)e;
+    if (s * f1 >= s * f2) { *kx = x1; *fx = f1; *Yx = Y1; }
+    else { *kx = x2; *fx = f2; *Yx = Y2; }
+    return FLUTTER_OK;
+}
+
+/* Does branch b's f, of one sign at both ends of [c, t], come back toward
+   zero inside (an extremum that may cross it)? With derivatives: the cubic
+   Hermite interpolant has an interior extremum no farther from zero than
+   the farther end. Without: the parabola through p, c, t has its vertex
+   inside, across zero or within its curvature times the step squared
+   (a parabola through points h apart misplaces a narrow extremum, a hump
+   mode's peak, by about that much). */
+static int flt_khump(const flt_keng *e, int b, int sp, int sc, int stt)
+{
+    flutter_complex Yc = flt_kY(e, sc)[b], Yt = flt_kY(e, stt)[b];
+    double fc = flt_kf(e, Yc), ft = flt_kf(e, Yt), jc = (double)e->j[sc], jt = (double)e->j[stt];
+    if (e->m->deriv) {
+        double h = jt - jc, d0 = flt_kdf(e, e->k[sc], Yc, flt_kdY(e, sc)[b]) * h;
+        double d1 = flt_kdf(e, e->k[stt], Yt, flt_kdY(e, stt)[b]) * h;
+        double a2 = 3.0 * (ft - fc) - 2.0 * d0 - d1, a3 = 2.0 * (fc - ft) + d0 + d1;
+        double sg = fc < 0.0 ? 1.0 : -1.0, far = FLUTTER_FABS(fc) > FLUTTER_FABS(ft) ? FLUTTER_FABS(fc) : FLUTTER_FABS(ft);
+        double qa = 3.0 * a3, qb = 2.0 * a2, qc = d0, ss[2];
+        int i, ns = 0;
+        /* an interior extremum toward zero needs f heading for zero at c
+           and away from it at t */
+        if (!(sg * d0 > 0.0) || !(sg * d1 < 0.0)) return 0;
+        if (qa == 0.0) {
+            if (qb != 0.0) ss[ns++] = -qc / qb;
+        } else {
+            double disc = qb * qb - 4.0 * qa * qc;
+            if (disc >= 0.0) {
+                double q = -0.5 * (qb + (qb >= 0.0 ? 1.0 : -1.0) * FLUTTER_SQRT(disc));
+                ss[ns++] = q / qa;
+                if (q != 0.0) ss[ns++] = qc / q;
+            }
+        }
+        for (i = 0; i < ns; ++i) {
+            double s = ss[i], hv;
+            if (!(s > 0.0 && s < 1.0)) continue;
+            hv = fc + s * (d0 + s * (a2 + s * a3));
+            if (sg * hv > -far) return 1;
+        }
+        return 0;
+    }
+    if (sp < 0 || !flt_z_valid(flt_kY(e, sp)[b])) return 0;
+    {
+        double jp = (double)e->j[sp], fp = flt_kf(e, flt_kY(e, sp)[b]);
+        double d1 = (fc - fp) / (jc - jp), d2 = (ft - fc) / (jt - jc), curv = (d2 - d1) / (jt - jp);
+        if (curv != 0.0) {
+            double jv = 0.5 * (jc + jt) - 0.5 * d2 / curv;
+            if (jv > jc && jv < jt) {
+                double fv = fc + (jv - jc) * (d2 + curv * (jv - jt)), h = jt - jc;
+                if ((fv < 0.0) != (fc < 0.0)) return 1;
+                if (FLUTTER_FABS(fv) < FLUTTER_FABS(curv) * h * h) return 1;
+            }
+        }
+    }
+    return 0;
+}
+
+/* May the interval [c, t] hide something a finer grid would see? The
+   branch assignment is doubtful where the prediction misses by 0.3 of the
+   distance to the nearest other root (below 1/2 it cannot swap them); a
+   crossing may hide where g comes within its own change of the available
+   damping, or where g has an extremum that comes back toward it; a root
+   may lose its real frequency. */
+static int flt_kdoubtful(const flt_keng *e, int sp, int sc, int stt, const flutter_complex *pred)
+{
+    const flutter_complex *Yc = flt_kY(e, sc), *Yt = flt_kY(e, stt);
+    int n = e->m->n, b, i;
+    for (b = 0; b < n; ++b) {
+        double sep = HUGE_VAL, fc, ft, df;
+        int vc = flt_z_valid(Yc[b]), vt = flt_z_valid(Yt[b]);
+        for (i = 0; i < n; ++i) {
+            double d;
+            if (i == b) continue;
+            d = flt_abs2(flt_sub(Yc[b], Yc[i]));
+            if (d < sep) sep = d;
+            d = flt_abs2(flt_sub(Yt[b], Yt[i]));
+            if (d < sep) sep = d;
+        }
+        if (flt_abs2(flt_sub(Yt[b], pred[b])) > 0.09 * sep) return 1;
+        if (vc != vt) return 1;
+        if (!vc) continue;
+        fc = flt_kf(e, Yc[b]);
+        ft = flt_kf(e, Yt[b]);
+        if ((fc < 0.0) != (ft < 0.0)) continue;   /* bracketed: Brent takes it */
+        df = FLUTTER_FABS(ft - fc);
+        if (FLUTTER_FABS(fc) < df || FLUTTER_FABS(ft) < df) return 1;
+        if (flt_khump(e, b, sp, sc, stt)) return 1;
+    }
+    return 0;
+}
+
+/* Every crossing between two accepted sweep points: sign changes refined
+   by Brent; a hidden pair around an extremum located and both refined. */
+static int flt_kinterval(flt_keng *e, int sp, int sc, int stt)
+{
+    int b, st;
+    for (b = 0; b < e->m->n; ++b) {
+        flutter_complex Yc = flt_kY(e, sc)[b], Yt = flt_kY(e, stt)[b];
+        double fc, ft;
+        if (!flt_z_valid(Yc) || !flt_z_valid(Yt)) continue;
+        fc = flt_kf(e, Yc);
+        ft = flt_kf(e, Yt);
+        if ((fc < 0.0) != (ft < 0.0)) {
+            if ((st = flt_krefine(e, b, e->k[sc], Yc, fc, e->k[stt], Yt, ft)) != FLUTTER_OK) return st;
+        } else if (flt_khump(e, b, sp, sc, stt)) {
+            flt_kbr br;
+            flutter_complex Yx;
+            double kx, fx, s = fc < 0.0 ? 1.0 : -1.0;
+            br.e = e; br.k0 = e->k[sc]; br.k1 = e->k[stt]; br.Y0 = Yc; br.Y1 = Yt; br.Y = Yt; br.kY = br.k1;
+            if ((st = flt_kextremum(e, &br, s, &kx, &fx, &Yx)) != FLUTTER_OK) return st;
+            if ((fx < 0.0) == (fc < 0.0)) continue;
+            if ((st = flt_krefine(e, b, e->k[sc], Yc, fc, kx, Yx, fx)) != FLUTTER_OK) return st;
+            if ((st = flt_krefine(e, b, kx, Yx, fx, e->k[stt], Yt, ft)) != FLUTTER_OK) return st;
+        }
+    }
+    return FLUTTER_OK;
+}
+
+/* Tables: every grid point in order, branches by linear prediction in
+   log k; row(user, j, k, Y) writes each. */
+static int flt_ksweep_table(flt_keng *e, flt_krow_fn row, void *user)
+{
+    int n = e->m->n, j, i, st, s0 = 0, s1 = 1, s2 = 2;
+    flutter_complex pred[FLTI_NMAX];
+    for (j = 0; j <= e->r->k_points; ++j) {
+        flutter_complex *Y = flt_kY(e, s2);
+        if ((st = flt_keval(e, s2, j)) != FLUTTER_OK) return st;
+        if (j == 0) {
+            flt_assign(n, 0, Y, flt_kdY(e, s2));
+        } else {
+            const flutter_complex *c = flt_kY(e, s1), *p = flt_kY(e, s0);
+            for (i = 0; i < n; ++i) pred[i] = j >= 2 ? flt_sub(flt_scale(c[i], 2.0), p[i]) : c[i];
+            flt_assign(n, pred, Y, flt_kdY(e, s2));
+        }
+        row(user, j, e->k[s2], Y);
+        i = s0; s0 = s1; s1 = s2; s2 = i;
+    }
+    return FLUTTER_OK;
+}
+
+/* Solvers: every FLTI_COARSE-th grid point, an interval bisected (down to
+   one grid step) while flt_kdoubtful; pending far ends wait in slots, so
+   no grid point is evaluated twice. The crossings found are those of the
+   whole grid, and the hidden pairs inside its intervals. */
+static int flt_ksweep(flt_keng *e)
+{
+    flutter_complex pred[FLTI_NMAX];
+    int pend[8], hist[3], n_hist = 1, top = 0, n = e->m->n, N = e->r->k_points, b, st, i;
+    int free_slots[FLTI_KSLOTS - 1], n_free = 0;
+    for (i = FLTI_KSLOTS - 2; i >= 1; --i) free_slots[n_free++] = i;
+    hist[0] = 0;
+    if ((st = flt_keval(e, 0, 0)) != FLUTTER_OK) return st;
+    flt_assign(n, 0, flt_kY(e, 0), flt_kdY(e, 0));
+    for (b = 0; b < n; ++b)
+        if (flt_kf(e, flt_kY(e, 0)[b]) > 0.0) e->w->unstable_start = 1;
+    while (e->j[hist[(n_hist - 1) % 3]] < N) {
+        int sc = hist[(n_hist - 1) % 3], sp = n_hist >= 2 ? hist[(n_hist - 2) % 3] : -1, t;
+        const flutter_complex *Yc = flt_kY(e, sc);
+        if (top > 0) {
+            t = pend[--top];
+        } else {
+            int jt = e->j[sc] + FLTI_COARSE < N ? e->j[sc] + FLTI_COARSE : N;
+            FLUTTER_ASSERT(n_free > 0);
+            t = free_slots[--n_free];
+            if ((st = flt_keval(e, t, jt)) != FLUTTER_OK) return st;
+        }
+        if (n_hist >= 3) {
+            /* quadratic (Lagrange) extrapolation through the last three points */
+            int sq = hist[(n_hist - 3) % 3];
+            double x0 = (double)e->j[sq], x1 = (double)e->j[sp], x2 = (double)e->j[sc], x = (double)e->j[t];
+            double l0 = (x - x1) * (x - x2) / ((x0 - x1) * (x0 - x2));
+            double l1 = (x - x0) * (x - x2) / ((x1 - x0) * (x1 - x2));
+            double l2 = (x - x0) * (x - x1) / ((x2 - x0) * (x2 - x1));
+            for (b = 0; b < n; ++b)
+                pred[b] = flt_add(flt_add(flt_scale(flt_kY(e, sq)[b], l0), flt_scale(flt_kY(e, sp)[b], l1)),
+                                  flt_scale(Yc[b], l2));
+        } else if (n_hist == 2) {
+            double u = (double)(e->j[t] - e->j[sc]) / (double)(e->j[sc] - e->j[sp]);
+            for (b = 0; b < n; ++b) pred[b] = flt_add(Yc[b], flt_scale(flt_sub(Yc[b], flt_kY(e, sp)[b]), u));
+        } else if (e->m->deriv) {
+            double dk = e->k[t] - e->k[sc];
+            for (b = 0; b < n; ++b) pred[b] = flt_add(Yc[b], flt_scale(flt_kdY(e, sc)[b], dk));
+        } else {
+            for (b = 0; b < n; ++b) pred[b] = Yc[b];
+        }
+        flt_assign(n, pred, flt_kY(e, t), flt_kdY(e, t));
+        if (e->j[t] - e->j[sc] > 1 && top < 6 && n_free > 0 && flt_kdoubtful(e, sp, sc, t, pred)) {
+            int m = free_slots[--n_free];
+            pend[top++] = t;
+            if ((st = flt_keval(e, m, (e->j[sc] + e->j[t]) / 2)) != FLUTTER_OK) return st;
+            pend[top++] = m;
+            continue;
+        }
+        if ((st = flt_kinterval(e, sp, sc, t)) != FLUTTER_OK) return st;
+        /* the history ring: the oldest point's slot is freed */
+        if (n_hist >= 3) free_slots[n_free++] = hist[n_hist % 3];
+        hist[n_hist % 3] = t;
+        ++n_hist;
+    }
+    return FLUTTER_OK;
+}
+
+/* Runs the solver sweep of a model into w (the workspace holds
+   FLTI_KSLOTS * n roots, twice that with derivatives). */
+static int flt_k_solve(const flt_kmodel *m, const flt_opts *r, flt_sink *w, flutter_complex *ws)
+{
+    flt_keng e;
+    e.m = m;
+    e.r = r;
+    e.w = w;
+    e.ws = ws;
+    e.stride = m->deriv ? 2 * m->n : m->n;
+    return flt_ksweep(&e);
+}
+
+static int flt_k_table(const flt_kmodel *m, const flt_opts *r, flutter_complex *ws, flt_krow_fn row, void *user)
+{
+    flt_keng e;
+    flt_sink w;
+    flt_sink_init(&w);
+    e.m = m;
+    e.r = r;
+    e.w = &w;
+    e.ws = ws;
+    e.stride = m->deriv ? 2 * m->n : m->n;
+    return flt_ksweep_table(&e, row, user);
+}
+
+/* ------------------------------------------------------------------------ */
+/* The p-k engine                                                           */
+/* ------------------------------------------------------------------------ */
+/* Every p-k method is a model that gives, at a speed u in its own unit and
+   a reduced frequency k, the n roots p = s b / U (Im p >= 0) of its
+   determinant with the aerodynamics frozen at k (and, for MAC tracking, the
+   eigenvector of one root). A mode is a fixed point k = Im p. One mode
+   iteration (secant on k, the aperiodic-root shortcut at the aerodynamics'
+   floor, a bracketed fallback) and one speed sweep (adaptive steps, modes
+   followed by continuity of s = u p, never two on one root, MAC where the
+   model has vectors, every decay sign change refined and checked) serve
+   every model. */
+typedef int (*flt_pkroots_fn)(const void *model, double u, double k, flutter_complex *p);
+typedef int (*flt_pkvec_fn)(const void *model, double u, double k, flutter_complex p, flutter_complex *v);
+
+typedef struct flt_pkmodel {
+    const void *model;
+    flt_pkroots_fn roots;
+    flt_pkvec_fn vec;       /* NULL: continuity of the roots alone */
+    int n;
+    double uref;            /* the sweep's speed unit: u = V uref */
+    double kfloor;          /* the aerodynamics' lowest k */
+    const double *wn;       /* wind-off natural frequencies, rising, as k u: p = i wn / u */
+    const flt_kmodel *km;   /* the same system as a K-method model: an onset is its crossing */
+    double fscale;          /* freq = u Im p fscale, decay = u Re p fscale */
+} flt_pkmodel;
+
+/* The root to take among n: the rank-th by Im p (rank >= 0), or the one
+   nearest cur that no other mode holds (within 1e-6 of a root in avoid). */
+static int flt_pk_pick(int n, const flutter_complex *p, int rank, flutter_complex cur,
+                       const flutter_complex *avoid, int navoid)
+{
+    int i, q, pick = -1;
+    if (rank >= 0) {
+        int used[FLTI_NMAX], t;
+        for (i = 0; i < n; ++i) used[i] = 0;
+        for (t = 0; t <= rank && t < n; ++t) {
+            int bi = -1;
+            for (i = 0; i < n; ++i)
+                if (!used[i] && (bi < 0 || p[i].im < p[bi].im)) bi = i;
+            used[bi] = 1;
+            pick = bi;
+        }
+        return pick;
+    }
+    {
+        double best = HUGE_VAL;
+        for (i = 0; i < n; ++i) {
+            double d = flt_abs2(flt_sub(p[i], cur));
+            for (q = 0; q < navoid; ++q)
+                if (flt_abs(flt_sub(p[i], avoid[q])) <= 1e-6 * flt_abs(avoid[q])) break;
+            if (q < navoid) continue;
+            if (!(d >= best)) { best = d; pick = i; }
+        }
+    }
+    return pick;
+}
+
+typedef struct flt_pkctx {
+    const flt_pkmodel *m;
+    double u;
+    int rank, navoid, evals;
+    const flutter_complex *avoid;
+    flutter_complex guess, p;
+} flt_pkctx;
+
+/* The mode's root at k (stored in c->p). */
+static int flt_pk_at(flt_pkctx *c, double k, flutter_complex cur)
+{
+    flutter_complex roots[FLTI_NMAX];
+    double kq = k < c->m->kfloor ? c->m->kfloor : k;
+    int st = c->m->roots(c->m->model, c->u, kq, roots), i;
+    ++c->evals;
+    if (st != FLUTTER_OK) return st;
+    i = flt_pk_pick(c->m->n, roots, c->rank, cur, c->avoid, c->navoid);
+    if (i < 0) return FLUTTER_ENOCONV;
+    c->p = roots[i];
+    return flt_cfinite(c->p) ? FLUTTER_OK : FLUTTER_ENOCONV;
+}
+
+/* h(k) = Im p(k) - k, the root nearest a fixed guess: what the fallback brackets */
+static int flt_pk_h(void *user, double k, double *fx)
+{
+    flt_pkctx *c = (flt_pkctx *)user;
+    int st = flt_pk_at(c, k, c->guess);
+    if (st != FLUTTER_OK) return st;
+    *fx = c->p.im - k;
+    return FLUTTER_OK;
+}
+
+/* The p-k iteration's next k for the fixed point k = F(k), F(k) = kn: a
+   secant step on h(k) = F(k) - k once two iterates exist (the plain step
+   converges linearly, 10 to 20 steps to 1e-12, and crawls where F' is
+   near 1; the secant takes 4 to 6), the plain step where the secant would
+   leave the neighbourhood. *to_floor: the secant puts the fixed point at
+   or below twice the aerodynamics' floor, where an aperiodic root's k = 0 lies. */
+static double flt_pk_next_k(int it, double k, double kn, double kfloor, double *kprev, double *hprev, int *to_floor)
+{
+    double hk = kn - k, knext = kn;
+    *to_floor = 0;
+    if (it > 1 && hk != *hprev) {
+        double ks = k - hk * (k - *kprev) / (hk - *hprev);
+        *to_floor = ks <= 2.0 * kfloor;
+        if (ks > 0.0 && FLUTTER_FABS(ks - kn) <= 0.5 * (FLUTTER_FABS(k) + FLUTTER_FABS(kn))) knext = ks;
+    }
+    *kprev = k;
+    *hprev = hk;
+    return knext;
+}
+
+/* One mode iterated to k = Im p from the guess p0: the root of the given
+   rank, or (rank < 0) the root nearest the last iterate that no mode in
+   avoid holds. At most max_iter root evaluations: half for secant steps,
+   the rest for a bracketed zero of Im p(k) - k where the secant stalls. */
+static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int rank, flutter_complex p0,
+                       const flutter_complex *avoid, int navoid, flutter_complex *p, int *iterations)
+{
+    flt_pkctx c;
+    flutter_complex cur = p0;
+    double k = p0.im > 0.0 ? p0.im : 0.0, kprev = 0.0, hprev = 0.0;
+    int it, st, cap = r->max_iter / 2 > 0 ? r->max_iter / 2 : 1;
+    c.m = m; c.u = u; c.rank = rank; c.avoid = avoid; c.navoid = navoid; c.evals = 0; c.guess = p0;
+    for (it = 1; it <= cap; ++it) {
+        double kn;
+        int to_floor;
+        if ((st = flt_pk_at(&c, k, cur)) != FLUTTER_OK) return st;
+        kn = c.p.im;
+        cur = c.p;
+        if (FLUTTER_FABS(kn - k) <= r->tol * FLUTTER_FABS(kn) || kn == k
+            || (k <= m->kfloor && kn <= m->kfloor)) {
+            *p = k <= m->kfloor && kn <= m->kfloor ? flt_c(cur.re, 0.0) : cur;
+            if (iterations) *iterations = it;
+            return FLUTTER_OK;
+        }
+        k = flt_pk_next_k(it, k, kn, m->kfloor, &kprev, &hprev, &to_floor);
+        if (to_floor && kn <= 1e-3 * flt_abs(cur) && it < r->max_iter) {
+            /* A nearly real root heading for k = 0, an aperiodic root's
+               fixed point, which may repel (Im p(k) > k for every small k):
+               the iterates would creep away from it. A root still real to
+               1e-3 at the floor is aperiodic to the model's resolution:
+               take it, with Im p = 0. */
+            if ((st = flt_pk_at(&c, m->kfloor, cur)) != FLUTTER_OK) return st;
+            if (FLUTTER_FABS(c.p.im) <= 1e-3 * flt_abs(c.p)) {
+                *p = flt_c(c.p.re, 0.0);
+                if (iterations) *iterations = it + 1;
+                return FLUTTER_OK;
+            }
+        }
+    }
+    {
+        /* Where F(k) = Im p(k) has slope near or above 1 the iteration
+           crawls or runs away; bracket a zero of h = F(k) - k on a
+           geometric grid around the start (k0 10^(j/6 - 3), j = 0..24: six
+           points a decade from 1e-3 k0 to 10 k0), the sign change nearest
+           the start (j = 18), and take Brent's root: with the rest of
+           max_iter after the grid and the final evaluation, so the cap holds. */
+        enum { NGRID = 25, JSTART = 18 };
+        double k0 = p0.im > 0.0 ? p0.im : 1e-3, kl = 0.0, hl = 0.0, ka = 0.0, kb = 0.0, ha = 0.0, hb = 0.0, kr;
+        int j, best = NGRID, brent_cap = r->max_iter - cap - (NGRID + 1), used = c.evals;
+        if (brent_cap < 1) return FLUTTER_ENOCONV;
+        c.rank = rank >= 0 ? rank : -1;
+        for (j = 0; j < NGRID; ++j) {
+            double kk = k0 * FLUTTER_POW(10.0, -3.0 + (double)j / 6.0), hk;
+            if ((st = flt_pk_h(&c, kk, &hk)) != FLUTTER_OK) return st;
+            if (j > 0 && (hk < 0.0) != (hl < 0.0)) {
+                int d = j - JSTART >= 0 ? j - JSTART : JSTART - j;   /* |ln(kk/k0)| in sixths of a decade */
+                if (d < best) { best = d; ka = kl; kb = kk; ha = hl; hb = hk; }
+            }
+            kl = kk;
+            hl = hk;
+        }
+        if (best == NGRID) return FLUTTER_ENOCONV;
+        st = flt_brent(flt_pk_h, &c, ka, kb, ha, hb, r->tol, brent_cap, &kr);
+        if (st != FLUTTER_OK) return st;
+        if ((st = flt_pk_h(&c, kr, &hl)) != FLUTTER_OK) return st;
+        *p = c.p;
+        if (iterations) *iterations = cap + c.evals - used;
+        return FLUTTER_OK;
+    }
+}
+
+/* Two modes on one root (s within 1e-7 relative). */
+static int flt_pk_same(flutter_complex a, flutter_complex b)
+{
+    return flt_abs(flt_sub(a, b)) <= 1e-7 * (flt_abs(a) + flt_abs(b));
+}
+
+/* Every mode at speed u from its guess g[i] (as s = u p): the mode that came
+   from farther gives a shared root up and takes the nearest other. z[i] =
+   u p on return; *shared if two modes still hold one root. */
+static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const flutter_complex *g,
+                        flutter_complex *z, int *it, int *shared)
+{
+    flutter_complex p, others[FLTI_NMAX];
+    int n = m->n, i, q, st, pass;
+    *shared = 0;
+    for (i = 0; i < n; ++i) {
+        if ((st = flt_pk_mode(m, r, u, -1, flt_scale(g[i], 1.0 / u), 0, 0, &p, &it[i])) != FLUTTER_OK) return st;
+        z[i] = flt_scale(p, u);
+    }
+    for (pass = 0; pass < 2; ++pass) {
+        int again = 0;
+        for (i = 0; i < n; ++i)
+            for (q = i + 1; q < n; ++q) {
+                int lose, e, no = 0;
+                if (!flt_pk_same(z[i], z[q])) continue;
+                lose = flt_abs(flt_sub(g[i], z[i])) >= flt_abs(flt_sub(g[q], z[q])) ? i : q;
+                for (e = 0; e < n; ++e)
+                    if (e != lose) others[no++] = flt_scale(z[e], 1.0 / u);
+                st = flt_pk_mode(m, r, u, -1, flt_scale(g[lose], 1.0 / u), others, no, &p, &it[lose]);
+                if (st == FLUTTER_ENOCONV) { *shared = 1; continue; }
+                if (st != FLUTTER_OK) return st;
+                z[lose] = flt_scale(p, u);
+                again = 1;
+            }
+        if (!again) break;
+    }
+    for (i = 0; i < n; ++i)
+        for (q = i + 1; q < n; ++q)
+            if (flt_pk_same(z[i], z[q])) *shared = 1;
+    return FLUTTER_OK;
+}
+
+/* Is the speed step from c to t doubtful? Two modes on one root; a mode
+   whose new root misses its prediction by 0.3 of the distance to the
+   nearest other mode; a decay that may cross zero and come back inside the
+   step: the parabola through the last three points peaks across zero in
+   it or, with two points only, the decay rises to within its own change
+   of zero. (zp NULL at the start.) */
+static int flt_pk_doubtful(int n, const flutter_complex *zp, double up, const flutter_complex *zc, double uc,
+                           const flutter_complex *zt, double ut, const flutter_complex *pred, int shared)
+{
+    int i, q;
+    if (shared) return 1;
+    for (i = 0; i < n; ++i) {
+        double sep = HUGE_VAL, dc = zc[i].re, dt = zt[i].re;
+        for (q = 0; q < n; ++q) {
+            double d;
+            if (q == i) continue;
+            d = flt_abs2(flt_sub(zc[i], zc[q]));
+            if (d < sep) sep = d;
+            d = flt_abs2(flt_sub(zt[i], zt[q]));
+            if (d < sep) sep = d;
+        }
+        if (flt_abs2(flt_sub(zt[i], pred[i])) > 0.09 * sep) return 1;
+        if ((dc < 0.0) != (dt < 0.0)) continue;         /* bracketed */
+        if (!zp) {
+            if (dt > dc && FLUTTER_FABS(dt) < dt - dc) return 1;
+        } else {
+            double d1 = (dc - zp[i].re) / (uc - up), d2 = (dt - dc) / (ut - uc), curv = (d2 - d1) / (ut - up);
+            if (curv != 0.0) {
+                double vv = 0.5 * (uc + ut) - 0.5 * d2 / curv;
+                if (vv > uc && vv < ut) {
+                    double fv = dc + (vv - uc) * (d2 + curv * (vv - ut));
+                    if ((fv < 0.0) != (dc < 0.0)) return 1;
+                }
+            }
+        }
+    }
+    return 0;
+}
+
+/* The MAC check: relabel where another mode's new shape correlates clearly
+   better with this mode's last shape. vc, vt: n shapes of n entries. */
+static void flt_pk_mac(int n, const flutter_complex *vc, flutter_complex *zt, flutter_complex *vt)
+{
+    int i, q, e;
+    for (i = 0; i < n; ++i) {
+        double self = flt_mac(n, &vc[i * n], &vt[i * n]);
+        for (q = i + 1; q < n; ++q) {
+            double cross1 = flt_mac(n, &vc[i * n], &vt[q * n]);
+            double cross2 = flt_mac(n, &vc[q * n], &vt[i * n]);
+            double other = flt_mac(n, &vc[q * n], &vt[q * n]);
+            if (cross1 + cross2 > self + other + 0.5) {
+                flutter_complex t = zt[i];
+                zt[i] = zt[q];
+                zt[q] = t;
+                for (e = 0; e < n; ++e) {
+                    t = vt[i * n + e];
+                    vt[i * n + e] = vt[q * n + e];
+                    vt[q * n + e] = t;
+                }
+                self = flt_mac(n, &vc[i * n], &vt[i * n]);
+            }
+        }
+    }
+}
+
+/* Decay of one mode along a speed bracket, started from the straight line
+   between the ends' roots (as s = u p). */
+typedef struct flt_pkbr {
+    const flt_pkmodel *m;
+    const flt_opts *r;
+    double u0, u1;
+    flutter_complex z0, z1, p;
+} flt_pkbr;
+
+static int flt_pkbr_decay(void *user, double u, double *fx)
+{
+    flt_pkbr *b = (flt_pkbr *)user;
+    double t = (u - b->u0) / (b->u1 - b->u0);
+    flutter_complex zg = flt_add(b->z0, flt_scale(flt_sub(b->z1, b->z0), t));
+    int it, st = flt_pk_mode(b->m, b->r, u, -1, flt_scale(zg, 1.0 / u), 0, 0, &b->p, &it);
+    if (st != FLUTTER_OK) return st;
+    *fx = u * b->p.re;
+    return FLUTTER_OK;
+}
+
+/* At the p-k flutter point p = ik, which is the K-method's crossing of the
+   available damping. Once the speed sweep brackets a decay sign change
+   between (uc, kc) and (ut, kt), Brent on k along the K branch whose speed
+   is nearest the sweep's finds it with one root per step instead of a p-k
+   iteration per step; the point counts only if it is a root whose speed
+   lies in the step. *found 0: the caller refines on the speed. */
+static int flt_pk_refine_k(const flt_pkmodel *m, const flt_opts *r, double uc, double kc, double ut, double kt,
+                           flt_cross *x, int *found)
+{
+    const flt_kmodel *km = m->km;
+    flutter_complex Y0[FLTI_NMAX], Y1[FLTI_NMAX], ws[FLTI_NMAX];
+    flt_keng e;
+    flt_sink w;
+    flt_kbr br;
+    double f0, f1, kr, V, lo = uc < ut ? uc : ut, hi = uc < ut ? ut : uc, best0 = HUGE_VAL, best1 = HUGE_VAL;
+    int st, i, i0 = -1, i1 = -1;
+    *found = 0;
+    if (!km || !(kc > 0.0) || !(kt > 0.0) || kc == kt) return FLUTTER_OK;
+    if ((st = km->roots(km->model, kc, Y0, 0)) != FLUTTER_OK) return st;
+    if ((st = km->roots(km->model, kt, Y1, 0)) != FLUTTER_OK) return st;
+    for (i = 0; i < km->n; ++i) {
+        double d0 = FLUTTER_FABS(Y0[i].re - 1.0 / (uc * uc)), d1 = FLUTTER_FABS(Y1[i].re - 1.0 / (ut * ut));
+        if (flt_z_valid(Y0[i]) && d0 < best0) { best0 = d0; i0 = i; }
+        if (flt_z_valid(Y1[i]) && d1 < best1) { best1 = d1; i1 = i; }
+    }
+    if (i0 < 0 || i1 < 0) return FLUTTER_OK;
+    {
+        /* an engine whose every slot is the one buffer ws (stride 0), for
+           the bracket's roots, without derivatives */
+        flt_kmodel k1 = *km;
+        k1.deriv = 0;
+        flt_sink_init(&w);
+        e.m = &k1; e.r = r; e.w = &w; e.ws = ws; e.stride = 0;
+        f0 = flt_kf(&e, Y0[i0]);
+        f1 = flt_kf(&e, Y1[i1]);
+        if ((f0 < 0.0) == (f1 < 0.0)) return FLUTTER_OK;
+        br.e = &e; br.k0 = kc; br.k1 = kt; br.Y0 = Y0[i0]; br.Y1 = Y1[i1]; br.Y = Y1[i1]; br.kY = kt;
+        if ((st = flt_brent(flt_kbr_f, &br, kc, kt, f0, f1, r->tol, r->max_iter, &kr)) != FLUTTER_OK) return st;
+        if (kr != br.kY && (st = flt_kbr_root(&br, kr)) != FLUTTER_OK) return st;
+        if (!flt_z_valid(br.Y) || !flt_is_root(flt_kf(&e, br.Y), f0, f1)) return FLUTTER_OK;
+    }
+    V = 1.0 / FLUTTER_SQRT(br.Y.re);
+    if (!(V >= lo * (1.0 - 1e-9)) || !(V <= hi * (1.0 + 1e-9))) return FLUTTER_OK;
+    x->speed = V;
+    x->k = kr;
+    x->freq = V * kr * m->fscale;
+    x->divergence = 0;
+    *found = 1;
+    return FLUTTER_OK;
+}
+
+/* The speed sweep of every p-k method: the v_points grid walked
+   FLTI_COARSE steps at a time; a doubtful step is halved (down to one grid
+   step) and the step grows back after each accepted one. Each step starts
+   the modes from their extrapolated roots. Every decay sign change is
+   refined (as the K-method crossing it is, or by Brent on the speed) and
+   counts only if the decay is zero there: a mode that jumps across zero
+   (its fixed point merged with another and vanished, and the iteration
+   took a root already unstable) is not a flutter point; *lost is the speed
+   of the first such jump or of two modes left on one root (HUGE_VAL if
+   none), where the sweep stops. The method (want_all 0) stops at the first
+   onset; vc, vt hold n x n shapes for the MAC check when the model has
+   them. */
+static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, int want_all,
+                        flutter_complex *vc, flutter_complex *vt, double *lost)
+{
+    flutter_complex zc[FLTI_NMAX], zt[FLTI_NMAX], zp[FLTI_NMAX], pred[FLTI_NMAX], g[FLTI_NMAX], p;
+    double uc = r->v_min * m->uref, up = 0.0;
+    int n = m->n, i, st, it[FLTI_NMAX], jc = 0, jp = -1, step = FLTI_COARSE, shared;
+    *lost = HUGE_VAL;
+    for (i = 0; i < n; ++i) {
+        if ((st = flt_pk_mode(m, r, uc, i, flt_c(0.0, m->wn[i] / uc), 0, 0, &p, &it[i])) != FLUTTER_OK) return st;
+        zc[i] = flt_scale(p, uc);
+        if (zc[i].re > 0.0) w->unstable_start = 1;
+    }
+    if (w->unstable_start && !want_all) return FLUTTER_OK;
+    if (m->vec)
+        for (i = 0; i < n; ++i)
+            if ((st = m->vec(m->model, uc, zc[i].im / uc, flt_scale(zc[i], 1.0 / uc), &vc[i * n])) != FLUTTER_OK)
+                return st;
+    while (jc < r->v_points) {
+        int jt = jc + step < r->v_points ? jc + step : r->v_points;
+        double ut = flt_sweep_v(r, jt) * m->uref;
+        for (i = 0; i < n; ++i) {
+            pred[i] = jp >= 0 ? flt_add(zc[i], flt_scale(flt_sub(zc[i], zp[i]), (ut - uc) / (uc - up))) : zc[i];
+            /* start from the extrapolated root: two or three iterations fewer */
+            g[i] = pred[i].im < 0.0 ? zc[i] : pred[i];
+        }
+        if ((st = flt_pk_trial(m, r, ut, g, zt, it, &shared)) != FLUTTER_OK) return st;
+        if (m->vec && !shared) {
+            for (i = 0; i < n; ++i)
+                if ((st = m->vec(m->model, ut, zt[i].im / ut, flt_scale(zt[i], 1.0 / ut), &vt[i * n])) != FLUTTER_OK)
+                    return st;
+            flt_pk_mac(n, vc, zt, vt);
+        }
+        if (jt - jc > 1 && flt_pk_doubtful(n, jp >= 0 ? zp : 0, up, zc, uc, zt, ut, pred, shared)) {
+            step = (jt - jc) / 2;
+            continue;
+        }
+        if (shared) {
+            *lost = ut;
+            return FLUTTER_OK;
+        }
+        for (i = 0; i < n; ++i) {
+            flt_cross x;
+            int onset = zc[i].re < 0.0 && zt[i].re >= 0.0, found;
+            if (!onset && !(want_all && zc[i].re >= 0.0 && zt[i].re < 0.0)) continue;
+            if ((st = flt_pk_refine_k(m, r, uc, zc[i].im / uc, ut, zt[i].im / ut, &x, &found)) != FLUTTER_OK)
+                return st;
+            if (!found) {
+                flt_pkbr b;
+                double ur, dr;
+                b.m = m; b.r = r; b.u0 = uc; b.u1 = ut; b.z0 = zc[i]; b.z1 = zt[i];
+                st = flt_brent(flt_pkbr_decay, &b, uc, ut, zc[i].re, zt[i].re, r->tol, r->max_iter, &ur);
+                if (st != FLUTTER_OK) return st;
+                if ((st = flt_pkbr_decay(&b, ur, &dr)) != FLUTTER_OK) return st;
+                if (!flt_is_root(dr, zc[i].re, zt[i].re)) {
+                    /* a jump, not a root: the mode is lost here */
+                    if (ur < *lost) *lost = ur;
+                    continue;
+                }
+                x.speed = ur;
+                x.k = b.p.im;
+                x.freq = ur * b.p.im * m->fscale;
+                x.divergence = b.p.im == 0.0;
+            }
+            x.branch = i;
+            x.onset = onset;
+            if (*lost < HUGE_VAL && !(x.speed < *lost)) continue;
+            flt_record(w, &x);
+        }
+        if (*lost < HUGE_VAL || (!want_all && w->have_best)) return FLUTTER_OK;
+        for (i = 0; i < n; ++i) {
+            zp[i] = zc[i];
+            zc[i] = zt[i];
+        }
+        if (m->vec) {
+            flutter_complex *t = vc;
+            vc = vt;
+            vt = t;
+        }
+        up = uc;
+        uc = ut;
+        jp = jc;
+        jc = jt;
+        step = 2 * step < FLTI_COARSE ? 2 * step : FLTI_COARSE;
+    }
+    return FLUTTER_OK;
+}
+
+/* The modes at a user's next speed u1 from their roots z0 at u0 (as s = u p):
+   a step in which a mode moves by 0.3 of the distance to its nearest
+   neighbour, or two modes meet on one root, is halved, down to 2^-8 of
+   the step (at most 511 trials); two modes still on one root there is
+   ENOCONV. A table so is never guessed across speeds too far apart. */
+#define FLTI_FOLLOW_DEPTH 8
+
+static int flt_pk_follow(const flt_pkmodel *m, const flt_opts *r, double u0, const flutter_complex *z0, double u1,
+                         flutter_complex *z1, int *it, int depth)
+{
+    flutter_complex zm[FLTI_NMAX];
+    int shared, st, i, q, n = m->n, doubt = 0;
+    if ((st = flt_pk_trial(m, r, u1, z0, z1, it, &shared)) != FLUTTER_OK) return st;
+    doubt = shared;
+    for (i = 0; i < n && !doubt; ++i) {
+        double sep = HUGE_VAL;
+        for (q = 0; q < n; ++q) {
+            double d;
+            if (q == i) continue;
+            d = flt_abs2(flt_sub(z0[i], z0[q]));
+            if (d < sep) sep = d;
+            d = flt_abs2(flt_sub(z1[i], z1[q]));
+            if (d < sep) sep = d;
+        }
+        if (flt_abs2(flt_sub(z1[i], z0[i])) > 0.09 * sep) doubt = 1;
+    }
+    if (!doubt) return FLUTTER_OK;
+    if (depth >= FLTI_FOLLOW_DEPTH) return shared ? FLUTTER_ENOCONV : FLUTTER_OK;
+    {
+        double um = 0.5 * (u0 + u1);
+        if ((st = flt_pk_follow(m, r, u0, z0, um, zm, it, depth + 1)) != FLUTTER_OK) return st;
+        return flt_pk_follow(m, r, um, zm, u1, z1, it, depth + 1);
+    }
+}
 /* ------------------------------------------------------------------------ */
 /* Aerodynamics: Bessel functions and Theodorsen's function                 */
 /* ------------------------------------------------------------------------ */
@@ -1062,73 +2585,6 @@ FLUTTER_DEF flutter_complex flutter_theodorsen_approx(double k)
     return flt_div(flt_c(0.01365 - 0.5 * k * k, 0.2808 * k), flt_c(0.01365 - k * k, 0.3455 * k));
 }
 
-/* ------------------------------------------------------------------------ */
-/* Options and the aerodynamic coefficients                                 */
-/* ------------------------------------------------------------------------ */
-
-/* Options with every default filled in and every field checked. */
-typedef struct flt_opts {
-    int theodorsen, k_points, max_iter, p_aero, v_points, compressibility;
-    double g, k_min, k_max, tol, v_min, v_max, mach;
-    double inv_beta;          /* 1/sqrt(1 - M^2) with Prandtl-Glauert, else 1 */
-    double log_k_max, log_k_step;  /* the log-spaced k grid */
-    flutter_aero_fn aero;
-    void *aero_user;
-} flt_opts;
-
-static void flt_options_zero(flutter_options *z)
-{
-    z->theodorsen = 0; z->g = 0.0; z->k_min = 0.0; z->k_max = 0.0;
-    z->k_points = 0; z->tol = 0.0; z->max_iter = 0;
-    z->p_aero = 0; z->v_min = 0.0; z->v_max = 0.0; z->v_points = 0;
-    z->compressibility = 0; z->mach = 0.0; z->aero = 0; z->aero_user = 0;
-}
-
-static int flt_resolve_options(const flutter_options *o, flt_opts *r)
-{
-    flutter_options z;
-    if (!o) {
-        flt_options_zero(&z);
-        o = &z;
-    }
-    if (o->theodorsen != FLUTTER_THEODORSEN_EXACT && o->theodorsen != FLUTTER_THEODORSEN_APPROX)
-        return FLUTTER_EINVAL;
-    if (!flt_finite(o->g) || !flt_finite(o->k_min) || !flt_finite(o->k_max) || !flt_finite(o->tol))
-        return FLUTTER_EINVAL;
-    r->theodorsen = o->theodorsen;
-    r->g = o->g;
-    r->k_min = o->k_min == 0.0 ? 0.001 : o->k_min;
-    r->k_max = o->k_max == 0.0 ? 1.0 : o->k_max;
-    if (!(r->k_min >= FLTI_K_FLOOR) || !(r->k_max <= 1e3) || !(r->k_min < r->k_max)) return FLUTTER_EINVAL;
-    r->k_points = o->k_points == 0 ? 200 : o->k_points;
-    if (r->k_points < 2 || r->k_points > 100000) return FLUTTER_EINVAL;
-    r->log_k_max = FLUTTER_LOG(r->k_max);
-    r->log_k_step = (FLUTTER_LOG(r->k_min) - r->log_k_max) / (double)r->k_points;
-    r->tol = o->tol == 0.0 ? 1e-12 : o->tol;
-    if (!(r->tol >= 1e-15) || !(r->tol <= 1e-3)) return FLUTTER_EINVAL;
-    r->max_iter = o->max_iter == 0 ? 200 : o->max_iter;
-    if (r->max_iter < 1 || r->max_iter > 10000) return FLUTTER_EINVAL;
-    if (o->p_aero != FLUTTER_P_QUASI_STEADY && o->p_aero != FLUTTER_P_STEADY) return FLUTTER_EINVAL;
-    r->p_aero = o->p_aero;
-    if (!flt_finite(o->v_min) || !flt_finite(o->v_max)) return FLUTTER_EINVAL;
-    r->v_min = o->v_min == 0.0 ? 0.05 : o->v_min;
-    r->v_max = o->v_max == 0.0 ? 10.0 : o->v_max;
-    if (!flt_speed_ok(r->v_min) || !flt_speed_ok(r->v_max) || !(r->v_min < r->v_max)) return FLUTTER_EINVAL;
-    r->v_points = o->v_points == 0 ? 200 : o->v_points;
-    if (r->v_points < 2 || r->v_points > 100000) return FLUTTER_EINVAL;
-    if (o->compressibility != FLUTTER_INCOMPRESSIBLE && o->compressibility != FLUTTER_PRANDTL_GLAUERT)
-        return FLUTTER_EINVAL;
-    r->compressibility = o->compressibility;
-    if (!flt_finite(o->mach) || !(o->mach >= 0.0)) return FLUTTER_EINVAL;
-    if (o->compressibility == FLUTTER_PRANDTL_GLAUERT && !(o->mach < 1.0)) return FLUTTER_EINVAL;
-    r->mach = o->mach;
-    r->inv_beta = o->compressibility == FLUTTER_PRANDTL_GLAUERT ? 1.0 / FLUTTER_SQRT(1.0 - o->mach * o->mach)
-                                                               : 1.0;
-    r->aero = o->aero;
-    r->aero_user = o->aero_user;
-    return FLUTTER_OK;
-}
-
 static flutter_complex flt_theodorsen_model(const flt_opts *r, double k)
 {
     return r->theodorsen == FLUTTER_THEODORSEN_APPROX ? flutter_theodorsen_approx(k)
@@ -1174,12 +2630,64 @@ FLUTTER_DEF int flutter_coefficients(double a, double k, const flutter_options *
     return flt_cfinite_all(c, 4) ? FLUTTER_OK : FLUTTER_EINVAL;
 }
 
+
+/* dC/dk. Exact: with R = H0/H1 = -i (1/C - 1), H0' = -H1 and
+   H1' = H0 - H1/k give C' = i C^2 (1 + R^2 - R/k), from C alone. The
+   approximation: the quotient rule on its two quadratics in ik. */
+static flutter_complex flt_theodorsen_dk(const flt_opts *r, double k, flutter_complex C)
+{
+    if (r->theodorsen == FLUTTER_THEODORSEN_APPROX) {
+        flutter_complex N = flt_c(0.01365 - 0.5 * k * k, 0.2808 * k), D = flt_c(0.01365 - k * k, 0.3455 * k);
+        flutter_complex Np = flt_c(-k, 0.2808), Dp = flt_c(-2.0 * k, 0.3455);
+        return flt_div(flt_sub(flt_mul(Np, D), flt_mul(N, Dp)), flt_mul(D, D));
+    } else {
+        flutter_complex iC = flt_div(flt_c(1.0, 0.0), C), R = flt_c(iC.im, -(iC.re - 1.0));
+        flutter_complex t = flt_add(flt_c(1.0, 0.0), flt_sub(flt_mul(R, R), flt_scale(R, 1.0 / k)));
+        flutter_complex c2 = flt_mul(C, C), v = flt_mul(c2, t);
+        return flt_c(-v.im, v.re);
+    }
+}
+
+/* d/dk of l_h, l_alpha, m_h, m_alpha from C and C' (the terms of
+   flt_coefficients_from_c differentiated one by one). */
+static void flt_coefficients_dk(double a, double k, flutter_complex C, flutter_complex Cp, flutter_complex d[4])
+{
+    double ik = 1.0 / k, ik2 = ik * ik;
+    /* u = C/k, u' = C'/k - C/k^2; v = C/k^2, v' = C'/k^2 - 2 C/k^3 */
+    flutter_complex up = flt_sub(flt_scale(Cp, ik), flt_scale(C, ik2));
+    flutter_complex vp = flt_sub(flt_scale(Cp, ik2), flt_scale(C, 2.0 * ik2 * ik));
+    flutter_complex iup = flt_c(-up.im, up.re);   /* i u' */
+    d[0] = flt_scale(iup, -2.0);
+    d[1] = flt_add(flt_c(0.0, ik2), flt_add(flt_scale(vp, -2.0), flt_scale(iup, -2.0 * (0.5 - a))));
+    d[2] = flt_scale(iup, 2.0 * (0.5 + a));
+    d[3] = flt_add(flt_c(0.0, (0.5 - a) * ik2), flt_add(flt_scale(vp, 2.0 * (0.5 + a)), flt_scale(iup, 2.0 * (0.25 - a * a))));
+}
+
+/* flt_aero and, where the aerodynamics are Theodorsen's (not a callback)
+   and dc is not NULL, their k-derivatives. */
+static int flt_aero_d(const flt_opts *r, double a, double k, flutter_complex c[4], flutter_complex dc[4])
+{
+    flutter_complex C;
+    int i;
+    if (!dc || r->aero) {
+        /* a callback has no derivatives: zeros, which no caller reads */
+        for (i = 0; dc && i < 4; ++i) dc[i] = flt_c(0.0, 0.0);
+        return flt_aero(r, a, k, c);
+    }
+    if (!(k > 0.0) || !flt_finite(k)) return FLUTTER_ENOCONV;
+    FLUTTER_AERO_HOOK(k);
+    C = flt_theodorsen_model(r, k);
+    flt_coefficients_dk(a, k, flt_scale(C, r->inv_beta), flt_scale(flt_theodorsen_dk(r, k, C), r->inv_beta), dc);
+    flt_coefficients_from_c(a, k, flt_scale(C, r->inv_beta), c);
+    return FLUTTER_OK;
+}
 /* ------------------------------------------------------------------------ */
 /* Two-DOF typical section                                                  */
 /* ------------------------------------------------------------------------ */
 
 typedef struct flt_sec {
     double a, mu, x, r2, s2;   /* s2 = sigma^2 */
+    const flt_opts *r;         /* the options its models read */
 } flt_sec;
 
 static int flt_check_section(const flutter_section *s, flt_sec *c)
@@ -1193,6 +2701,7 @@ static int flt_check_section(const flutter_section *s, flt_sec *c)
     c->x = s->e - s->a;
     c->r2 = s->r2;
     c->s2 = s->sigma * s->sigma;
+    c->r = 0;
     /* r2 - x^2 is the mass matrix's determinant over mu^2: numerically zero
        relative to r2, every solver would divide by rounding noise */
     if (!(s->mu > 0.0) || !(s->sigma >= 0.0) || !(s->r2 - c->x * c->x > 1e-10 * s->r2)) return FLUTTER_EINVAL;
@@ -1200,17 +2709,29 @@ static int flt_check_section(const flutter_section *s, flt_sec *c)
     return FLUTTER_OK;
 }
 
-/* Both roots of the flutter determinant at reduced frequency k, as
-   Y = k^2 X = (1 + i g) / V^2: Y varies slowly where X grows like 1/k^2,
-   so the sweep predicts, assigns and interpolates branches in Y (g, the
-   validity Re > 0 and the assignment are unchanged by the real factor).
-   With sigma = 0 the quadratic degenerates; the lost root is returned as 0
-   (no real frequency). */
-static int flt_y_roots(const flt_sec *s, const flt_opts *r, double k, flutter_complex X[2])
+/* The section and the options, checked. */
+static int flt_section_setup(const flutter_section *s, const flutter_options *o, flt_sec *c, flt_opts *r)
 {
-    flutter_complex c[4], P, Q, B, D, A1, A0;
+    int st = flt_check_section(s, c);
+    if (st != FLUTTER_OK) return st;
+    if ((st = flt_resolve_options(o, r)) != FLUTTER_OK) return st;
+    c->r = r;
+    return FLUTTER_OK;
+}
+
+/* The section's K-method model: both roots of the flutter determinant at
+   reduced frequency k, as Y = k^2 X = (1 + i g) / V^2 (Y varies slowly
+   where X grows like 1/k^2; g, the validity Re > 0 and the assignment are
+   unchanged by the real factor), and dY/dk with Theodorsen's aerodynamics:
+   the quadratic A2 X^2 + A1 X + A0 = 0 differentiated, X' = -(A1' X +
+   A0') / (2 A2 X + A1). With sigma = 0 the quadratic degenerates; the lost
+   root is returned as 0 (no real frequency). */
+static int flt_sec_kroots(const void *model, double k, flutter_complex *Y, flutter_complex *dY)
+{
+    const flt_sec *s = (const flt_sec *)model;
+    flutter_complex c[4], dc[4], P, Q, B, D, A1, A0, X[2];
     double A2 = s->mu * s->mu * s->s2 * s->r2;
-    int st = flt_aero(r, s->a, k, c);
+    int st = flt_aero_d(s->r, s->a, k, c, dY ? dc : 0), i;
     if (st != FLUTTER_OK) return st;
     P = flt_c(s->mu + c[0].re, c[0].im);
     Q = flt_c(s->mu * s->r2 + c[3].re, c[3].im);
@@ -1224,398 +2745,87 @@ static int flt_y_roots(const flt_sec *s, const flt_opts *r, double k, flutter_co
     } else {
         flt_quadratic(flt_c(A2, 0.0), A1, A0, X);
     }
-    X[0] = flt_scale(X[0], k * k);
-    X[1] = flt_scale(X[1], k * k);
+    if (dY) {
+        flutter_complex A1p = flt_scale(flt_add(flt_scale(dc[3], s->mu * s->s2), flt_scale(dc[0], s->mu * s->r2)), -1.0);
+        flutter_complex A0p = flt_sub(flt_add(flt_mul(dc[0], Q), flt_mul(P, dc[3])),
+                                      flt_add(flt_mul(dc[1], D), flt_mul(B, dc[2])));
+        for (i = 0; i < 2; ++i) {
+            flutter_complex den = flt_add(flt_scale(X[i], 2.0 * A2), A1), Xp;
+            if (A2 == 0.0 && i == 1) { dY[1] = flt_c(0.0, 0.0); continue; }
+            Xp = flt_div(flt_scale(flt_add(flt_mul(A1p, X[i]), A0p), -1.0), den);
+            dY[i] = flt_add(flt_scale(X[i], 2.0 * k), flt_scale(Xp, k * k));
+            if (!flt_cfinite(dY[i])) dY[i] = flt_c(0.0, 0.0);
+        }
+    }
+    Y[0] = flt_scale(X[0], k * k);
+    Y[1] = flt_scale(X[1], k * k);
     return FLUTTER_OK;
 }
 
-static int flt_x_valid(flutter_complex X) { return flt_cfinite(X) && X.re > 0.0; }
-
-/* Brent's bracketed root finder (Brent 1973, "zeroin") on f(x) = 0 with
-   f(a), f(b) of opposite signs; relative tolerance tol in x. */
-typedef int (*flt_fn)(void *user, double x, double *fx);
-
-static int flt_brent(flt_fn f, void *user, double a, double b, double fa, double fb,
-                     double tol, int max_iter, double *root)
+static void flt_sec_kmodel(const flt_sec *c, flt_kmodel *km)
 {
-    double c = a, fc = fa, d = b - a, e = d;
-    int it, st;
-    for (it = 0; it < max_iter; ++it) {
-        double tol1, m, p, q, rr, s;
-        if ((fb > 0.0) == (fc > 0.0)) { c = a; fc = fa; d = b - a; e = d; }
-        if (FLUTTER_FABS(fc) < FLUTTER_FABS(fb)) {
-            a = b; b = c; c = a;
-            fa = fb; fb = fc; fc = fa;
-        }
-        tol1 = 2.0 * DBL_EPSILON * FLUTTER_FABS(b) + 0.5 * tol * FLUTTER_FABS(b);
-        m = 0.5 * (c - b);
-        if (FLUTTER_FABS(m) <= tol1 || fb == 0.0) { *root = b; return FLUTTER_OK; }
-        if (FLUTTER_FABS(e) >= tol1 && FLUTTER_FABS(fa) > FLUTTER_FABS(fb)) {
-            s = fb / fa;
-            if (a == c) {             /* secant: the text's interpolation on g */
-                p = 2.0 * m * s;
-                q = 1.0 - s;
-            } else {                  /* inverse quadratic */
-                q = fa / fc;
-                rr = fb / fc;
-                p = s * (2.0 * m * q * (q - rr) - (b - a) * (rr - 1.0));
-                q = (q - 1.0) * (rr - 1.0) * (s - 1.0);
-            }
-            if (p > 0.0) q = -q; else p = -p;
-            if (2.0 * p < 3.0 * m * q - FLUTTER_FABS(tol1 * q) && p < FLUTTER_FABS(0.5 * e * q)) {
-                e = d;
-                d = p / q;
-            } else {
-                d = m; e = m;
-            }
-        } else {
-            d = m; e = m;
-        }
-        a = b; fa = fb;
-        b += FLUTTER_FABS(d) > tol1 ? d : (m > 0.0 ? tol1 : -tol1);
-        st = f(user, b, &fb);
-        if (st != FLUTTER_OK) return st;
-    }
-    return FLUTTER_ENOCONV;
+    km->model = c;
+    km->roots = flt_sec_kroots;
+    km->n = 2;
+    km->deriv = c->r->aero == 0;
+    km->g = c->r->g;
+    km->fscale = 1.0;
 }
 
-/* The branch's root at k inside a bracket: the root nearer the straight line
-   between the bracket's ends, so that the refinement stays on its branch. */
-typedef struct flt_bracket {
-    const flt_sec *s;
-    const flt_opts *r;
-    double k0, k1, kX;
-    flutter_complex X0, X1, X;   /* ends, and the last root picked (at kX) */
-} flt_bracket;
-
-static int flt_bracket_root(flt_bracket *b, double k)
+/* A K solve of the section into w. */
+static int flt_sec_k_solve(const flutter_section *s, const flutter_options *o, flt_sink *w)
 {
-    flutter_complex X[2], ref;
-    double t = (k - b->k0) / (b->k1 - b->k0);
-    int st = flt_y_roots(b->s, b->r, k, X);
+    flt_sec c;
+    flt_opts r;
+    flt_kmodel km;
+    flutter_complex ws[FLTI_KSLOTS * 4];
+    int st = flt_section_setup(s, o, &c, &r);
     if (st != FLUTTER_OK) return st;
-    ref = flt_add(b->X0, flt_scale(flt_sub(b->X1, b->X0), t));
-    b->X = flt_abs2(flt_sub(X[0], ref)) <= flt_abs2(flt_sub(X[1], ref)) ? X[0] : X[1];
-    b->kX = k;
-    return FLUTTER_OK;
-}
-
-static int flt_bracket_g(void *user, double k, double *fx)
-{
-    flt_bracket *b = (flt_bracket *)user;
-    int st = flt_bracket_root(b, k);
-    if (st != FLUTTER_OK) return st;
-    if (!flt_x_valid(b->X)) return FLUTTER_ENOCONV;
-    *fx = b->X.im / b->X.re - b->r->g;
-    return FLUTTER_OK;
-}
-
-/* Brent converges to a sign change whether it is a root or a jump: where
-   two branches swap inside a bracket, g jumps across o->g without crossing
-   it. A root has |g - o->g| at rounding level; a jump keeps it of the order
-   of the bracket's end values. */
-static int flt_is_root(double f, double f0, double f1)
-{
-    double m = FLUTTER_FABS(f0) > FLUTTER_FABS(f1) ? FLUTTER_FABS(f0) : FLUTTER_FABS(f1);
-    return FLUTTER_FABS(f) <= 1e-6 * m + 1e-14;
-}
-
-/* The status of a crossings call: the count always; ESIZE only for a real
-   buffer that is too small (NULL with capacity 0 asks the count); then
-   EUNSTABLE if the search started unstable (the list is still there, but
-   its first onset is not the flutter speed), else OK or NO_FLUTTER. */
-static int flt_crossings_status(int found, int capacity, int have_buffer, int unstable_start, int *count)
-{
-    *count = found;
-    if (have_buffer && found > capacity) return FLUTTER_ESIZE;
-    if (unstable_start) return FLUTTER_EUNSTABLE;
-    return found > 0 ? FLUTTER_OK : FLUTTER_NO_FLUTTER;
-}
-
-/* What a sweep collects: the V-g rows, the crossings sorted by speed, and the
-   lowest-speed onset. Any of them may be off. */
-typedef struct flt_sweep_out {
-    flutter_vg_point *rows;
-    flutter_point *pts;
-    int pts_cap, pts_count;
-    flutter_point best;
-    int have_best;
-    int unstable_start;   /* a branch needs more than the available damping at k_max */
-} flt_sweep_out;
-
-static void flt_insert_by_speed(flt_sweep_out *w, const flutter_point *p)
-{
-    int i;
-    if (w->pts && w->pts_cap > 0) {
-        int n = w->pts_count < w->pts_cap ? w->pts_count : w->pts_cap;
-        if (n == w->pts_cap && !(p->speed < w->pts[n - 1].speed)) { w->pts_count++; return; }
-        if (n == w->pts_cap) --n;
-        for (i = n; i > 0 && w->pts[i - 1].speed > p->speed; --i) w->pts[i] = w->pts[i - 1];
-        w->pts[i] = *p;
-    }
-    w->pts_count++;
-}
-
-static double flt_sweep_k(const flt_opts *r, int j)
-{
-    if (j == 0) return r->k_max;
-    if (j == r->k_points) return r->k_min;
-    return FLUTTER_EXP(r->log_k_max + r->log_k_step * (double)j);
-}
-
-/* Orders the two roots z to follow the predictions p (least squared
-   distance); at the start of a sweep (p NULL) branch 0 is the lower
-   frequency, i.e. the larger Re X. */
-static void flt_assign2(const flutter_complex *p, flutter_complex z[2])
-{
-    int sw;
-    if (!p) sw = flt_x_valid(z[1]) && (!flt_x_valid(z[0]) || z[1].re > z[0].re);
-    else sw = flt_abs2(flt_sub(z[0], p[0])) + flt_abs2(flt_sub(z[1], p[1]))
-              > flt_abs2(flt_sub(z[1], p[0])) + flt_abs2(flt_sub(z[0], p[1]));
-    if (sw) {
-        flutter_complex t = z[0];
-        z[0] = z[1];
-        z[1] = t;
-    }
-}
-
-/* A sweep point with its branches assigned: Y = k^2 X, f = g - o->g and
-   whether each root has a real frequency, computed once. */
-typedef struct flt_kpt {
-    double k, j;
-    flutter_complex Y[2];
-    double f[2];
-    int valid[2];
-} flt_kpt;
-
-static void flt_kpt_fill(const flt_opts *r, flt_kpt *p)
-{
-    int b;
-    for (b = 0; b < 2; ++b) {
-        p->valid[b] = flt_x_valid(p->Y[b]);
-        p->f[b] = p->valid[b] ? p->Y[b].im / p->Y[b].re - r->g : 0.0;
-    }
-}
-
-/* Refines every crossing of g = o->g between two assigned sweep points. */
-static int flt_k_interval(const flt_sec *s, const flt_opts *r, flt_sweep_out *w, const flt_kpt *c,
-                          const flt_kpt *t)
-{
-    int b, st;
-    for (b = 0; b < 2; ++b) {
-        double kr;
-        flt_bracket br;
-        flutter_point p;
-        if (!c->valid[b] || !t->valid[b] || (c->f[b] < 0.0) == (t->f[b] < 0.0)) continue;
-        br.s = s; br.r = r; br.k0 = c->k; br.k1 = t->k;
-        br.X0 = c->Y[b]; br.X1 = t->Y[b]; br.X = t->Y[b]; br.kX = t->k;
-        st = flt_brent(flt_bracket_g, &br, c->k, t->k, c->f[b], t->f[b], r->tol, r->max_iter, &kr);
-        if (st != FLUTTER_OK) return st;
-        /* Brent's last evaluation is usually at kr; otherwise evaluate there */
-        if (kr != br.kX && (st = flt_bracket_root(&br, kr)) != FLUTTER_OK) return st;
-        if (!flt_x_valid(br.X)) return FLUTTER_ENOCONV;
-        if (!flt_is_root(br.X.im / br.X.re - r->g, c->f[b], t->f[b])) continue;   /* a branch swap */
-        p.k = kr;
-        p.speed = 1.0 / FLUTTER_SQRT(br.X.re);
-        p.freq = p.speed * kr;
-        p.branch = b;
-        /* Onset: g rises as k falls. Not "as V rises": V = Omega/k can turn
-           back along a branch (the p-k method confirms the onset there). */
-        p.onset = t->f[b] > c->f[b];
-        p.divergence = 0;
-        flt_insert_by_speed(w, &p);
-        if (p.onset && (!w->have_best || p.speed < w->best.speed)) {
-            w->best = p;
-            w->have_best = 1;
-        }
-    }
-    return FLUTTER_OK;
-}
-
-/* May the interval [c, t] of the sweep hide something a finer grid would
-   see? The branch assignment is doubtful where the prediction misses by
-   0.3 of the branches' separation (below 1/2 it cannot swap them); a
-   crossing may hide where g comes within its own change of o->g, or where
-   the parabola through the last three points dips across it; a root may
-   lose its real frequency. */
-static int flt_k_doubtful(const flt_kpt *p, const flt_kpt *c, const flt_kpt *t, const flutter_complex pred[2])
-{
-    double sep = flt_abs2(flt_sub(c->Y[0], c->Y[1])), sept = flt_abs2(flt_sub(t->Y[0], t->Y[1]));
-    int b;
-    if (sept < sep) sep = sept;
-    for (b = 0; b < 2; ++b) {
-        double fc = c->f[b], ft = t->f[b], df = FLUTTER_FABS(ft - fc);
-        if (flt_abs2(flt_sub(t->Y[b], pred[b])) > 0.09 * sep) return 1;
-        if (c->valid[b] != t->valid[b]) return 1;
-        if (!c->valid[b] || (fc < 0.0) != (ft < 0.0)) continue;   /* bracketed: Brent takes it */
-        if (FLUTTER_FABS(fc) < df || FLUTTER_FABS(ft) < df) return 1;
-        if (p && p->valid[b]) {
-            /* parabola through the three points: vertex inside (c, t) on the
-               far side of o->g */
-            double d1 = (fc - p->f[b]) / (c->j - p->j), d2 = (ft - fc) / (t->j - c->j);
-            double curv = (d2 - d1) / (t->j - p->j);
-            if (curv != 0.0) {
-                double jv = 0.5 * (c->j + t->j) - 0.5 * d2 / curv;
-                if (jv > c->j && jv < t->j) {
-                    double fv = fc + (jv - c->j) * (d2 + curv * (jv - t->j)), h = t->j - c->j;
-                    if ((fv < 0.0) != (fc < 0.0)) return 1;
-                    /* a parabola through points h apart misplaces a narrow
-                       extremum (a hump mode's peak) by a fraction of its
-                       curvature times h^2: too close to o->g to trust */
-                    if (FLUTTER_FABS(fv) < FLUTTER_FABS(curv) * h * h) return 1;
-                }
-            }
-        }
-    }
-    return 0;
-}
-
-#define FLTI_COARSE 16  /* the solvers' first pass takes every 16th sweep point */
-
-static int flt_k_sweep(const flt_sec *s, const flt_opts *r, flt_sweep_out *w)
-{
-    flutter_complex prev[2], cur[2], z[2], pred[2];
-    int j, b, st;
-    if (w->rows) {
-        /* Tables: every point of the grid, in order. */
-        prev[0] = prev[1] = cur[0] = cur[1] = flt_c(0.0, 0.0);
-        for (j = 0; j <= r->k_points; ++j) {
-            double k = flt_sweep_k(r, j);
-            if ((st = flt_y_roots(s, r, k, z)) != FLUTTER_OK) return st;
-            if (j >= 2) {        /* linear prediction, uniform in log k */
-                pred[0] = flt_sub(flt_scale(cur[0], 2.0), prev[0]);
-                pred[1] = flt_sub(flt_scale(cur[1], 2.0), prev[1]);
-            } else if (j == 1) {
-                pred[0] = cur[0];
-                pred[1] = cur[1];
-            }
-            flt_assign2(j ? pred : 0, z);
-            {
-                flutter_vg_point *row = &w->rows[j];
-                FLUTTER_ASSERT(j <= r->k_points);
-                row->k = k;
-                for (b = 0; b < 2; ++b) {
-                    row->valid[b] = flt_x_valid(z[b]);
-                    if (row->valid[b]) {
-                        row->speed[b] = 1.0 / FLUTTER_SQRT(z[b].re);
-                        row->freq[b] = row->speed[b] * k;
-                        row->g[b] = z[b].im / z[b].re;
-                    } else {
-                        row->freq[b] = row->speed[b] = row->g[b] = 0.0;
-                    }
-                }
-            }
-            prev[0] = cur[0]; prev[1] = cur[1];
-            cur[0] = z[0]; cur[1] = z[1];
-        }
-        return FLUTTER_OK;
-    }
-    {
-        /* Solvers: every FLTI_COARSE-th grid point, intervals bisected (down to
-           one grid step) while flt_k_doubtful; pending far ends wait on a
-           small stack, so no point is evaluated twice. The crossings found
-           are those of the full grid. */
-        flt_kpt pend[8], pts[3], *pp = 0, *pc = &pts[0], *pt;
-        int top = 0, n_hist = 1, N = r->k_points;
-        pc->j = 0.0;
-        pc->k = r->k_max;
-        if ((st = flt_y_roots(s, r, pc->k, pc->Y)) != FLUTTER_OK) return st;
-        flt_assign2(0, pc->Y);
-        flt_kpt_fill(r, pc);
-        w->unstable_start = (pc->valid[0] && pc->f[0] > 0.0) || (pc->valid[1] && pc->f[1] > 0.0);
-        while (pc->j < (double)N) {
-            flt_kpt t;
-            if (top > 0) {
-                t = pend[--top];
-            } else {
-                int jt = (int)pc->j + FLTI_COARSE < N ? (int)pc->j + FLTI_COARSE : N;
-                t.j = (double)jt;
-                t.k = flt_sweep_k(r, jt);
-                if ((st = flt_y_roots(s, r, t.k, t.Y)) != FLUTTER_OK) return st;
-            }
-            if (n_hist >= 3) {
-                /* quadratic (Lagrange) extrapolation through the last three points */
-                const flt_kpt *q = &pts[(n_hist - 3) % 3];
-                double x0 = q->j, x1 = pp->j, x2 = pc->j, x = t.j;
-                double l0 = (x - x1) * (x - x2) / ((x0 - x1) * (x0 - x2));
-                double l1 = (x - x0) * (x - x2) / ((x1 - x0) * (x1 - x2));
-                double l2 = (x - x0) * (x - x1) / ((x2 - x0) * (x2 - x1));
-                for (b = 0; b < 2; ++b)
-                    pred[b] = flt_add(flt_add(flt_scale(q->Y[b], l0), flt_scale(pp->Y[b], l1)),
-                                      flt_scale(pc->Y[b], l2));
-            } else if (n_hist == 2) {
-                double u = (t.j - pc->j) / (pc->j - pp->j);
-                for (b = 0; b < 2; ++b) pred[b] = flt_add(pc->Y[b], flt_scale(flt_sub(pc->Y[b], pp->Y[b]), u));
-            } else {
-                pred[0] = pc->Y[0];
-                pred[1] = pc->Y[1];
-            }
-            flt_assign2(pred, t.Y);
-            flt_kpt_fill(r, &t);
-            if (t.j - pc->j > 1.0 && top < 6 && flt_k_doubtful(pp, pc, &t, pred)) {
-                int jm = ((int)pc->j + (int)t.j) / 2;
-                pend[top++] = t;
-                pend[top].j = (double)jm;
-                pend[top].k = flt_sweep_k(r, jm);
-                if ((st = flt_y_roots(s, r, pend[top].k, pend[top].Y)) != FLUTTER_OK) return st;
-                ++top;
-                continue;
-            }
-            if ((st = flt_k_interval(s, r, w, pc, &t)) != FLUTTER_OK) return st;
-            /* the history ring: pts[(n_hist - 1) % 3] is the current point */
-            pt = &pts[n_hist % 3];
-            *pt = t;
-            pp = pc;
-            pc = pt;
-            ++n_hist;
-        }
-    }
-    return FLUTTER_OK;
-}
-
-static void flt_sweep_out_init(flt_sweep_out *w)
-{
-    w->rows = 0;
-    w->pts = 0;
-    w->pts_cap = w->pts_count = 0;
-    w->have_best = 0;
-    w->unstable_start = 0;
-    w->best.speed = w->best.freq = w->best.k = 0.0;
-    w->best.branch = w->best.onset = w->best.divergence = 0;
+    flt_sec_kmodel(&c, &km);
+    return flt_k_solve(&km, &r, w, ws);
 }
 
 FLUTTER_DEF int flutter_k_method(const flutter_section *s, const flutter_options *o, flutter_point *out)
 {
-    flt_sec c;
-    flt_opts r;
-    flt_sweep_out w;
+    flt_sink w;
     int st;
     if (!out) return FLUTTER_EINVAL;
-    if ((st = flt_check_section(s, &c)) != FLUTTER_OK) return st;
-    if ((st = flt_resolve_options(o, &r)) != FLUTTER_OK) return st;
-    flt_sweep_out_init(&w);
-    if ((st = flt_k_sweep(&c, &r, &w)) != FLUTTER_OK) return st;
+    flt_sink_init(&w);
+    if ((st = flt_sec_k_solve(s, o, &w)) != FLUTTER_OK) return st;
     if (w.unstable_start) return FLUTTER_EUNSTABLE;
     if (!w.have_best) return FLUTTER_NO_FLUTTER;
-    *out = w.best;
+    flt_point_from(&w.best, out);
     return FLUTTER_OK;
 }
 
 FLUTTER_DEF int flutter_k_crossings(const flutter_section *s, const flutter_options *o,
                                     flutter_point *out, int capacity, int *count)
 {
-    flt_sec c;
-    flt_opts r;
-    flt_sweep_out w;
+    flt_sink w;
     int st;
     if (!count || capacity < 0 || (!out && capacity > 0)) return FLUTTER_EINVAL;
-    if ((st = flt_check_section(s, &c)) != FLUTTER_OK) return st;
-    if ((st = flt_resolve_options(o, &r)) != FLUTTER_OK) return st;
-    flt_sweep_out_init(&w);
+    flt_sink_init(&w);
     w.pts = out;
-    w.pts_cap = capacity;
-    if ((st = flt_k_sweep(&c, &r, &w)) != FLUTTER_OK) return st;
-    return flt_crossings_status(w.pts_count, capacity, out != 0, w.unstable_start, count);
+    w.cap = capacity;
+    if ((st = flt_sec_k_solve(s, o, &w)) != FLUTTER_OK) return st;
+    return flt_crossings_status(&w, capacity, out != 0, count);
+}
+
+static void flt_sec_row(void *user, int j, double k, const flutter_complex *Y)
+{
+    flutter_vg_point *row = (flutter_vg_point *)user + j;
+    int b;
+    row->k = k;
+    for (b = 0; b < 2; ++b) {
+        row->valid[b] = flt_z_valid(Y[b]);
+        if (row->valid[b]) {
+            row->speed[b] = 1.0 / FLUTTER_SQRT(Y[b].re);
+            row->freq[b] = row->speed[b] * k;
+            row->g[b] = Y[b].im / Y[b].re;
+        } else {
+            row->freq[b] = row->speed[b] = row->g[b] = 0.0;
+        }
+    }
 }
 
 FLUTTER_DEF int flutter_vg_table(const flutter_section *s, const flutter_options *o,
@@ -1623,17 +2833,17 @@ FLUTTER_DEF int flutter_vg_table(const flutter_section *s, const flutter_options
 {
     flt_sec c;
     flt_opts r;
-    flt_sweep_out w;
+    flt_kmodel km;
+    flutter_complex ws[FLTI_KSLOTS * 4];
     int st;
     if (!count || capacity < 0 || (!rows && capacity > 0)) return FLUTTER_EINVAL;
-    if ((st = flt_check_section(s, &c)) != FLUTTER_OK) return st;
-    if ((st = flt_resolve_options(o, &r)) != FLUTTER_OK) return st;
+    if ((st = flt_section_setup(s, o, &c, &r)) != FLUTTER_OK) return st;
     *count = r.k_points + 1;
     if (!rows) return FLUTTER_OK;
     if (capacity < r.k_points + 1) return FLUTTER_ESIZE;
-    flt_sweep_out_init(&w);
-    w.rows = rows;
-    return flt_k_sweep(&c, &r, &w);
+    flt_sec_kmodel(&c, &km);
+    km.deriv = 0;
+    return flt_k_table(&km, &r, ws, flt_sec_row, rows);
 }
 
 /* ------------------------------------------------------------------------ */
@@ -1984,11 +3194,6 @@ static int flt_p_margin_fn(void *user, double V, double *fx)
     return flt_finite(*fx) ? FLUTTER_OK : FLUTTER_EINVAL;
 }
 
-static double flt_sweep_v(const flt_opts *r, int j)
-{
-    return r->v_min + (r->v_max - r->v_min) * (double)j / (double)r->v_points;
-}
-
 FLUTTER_DEF int flutter_p_method(const flutter_section *s, const flutter_options *o, flutter_point *out)
 {
     flt_sec c;
@@ -2066,7 +3271,7 @@ FLUTTER_DEF int flutter_p_method(const flutter_section *s, const flutter_options
 }
 
 /* ------------------------------------------------------------------------ */
-/* p-k method (the text's form: A(ik) at k = Im p)                          */
+/* p-k method and divergence of the section                                 */
 /* ------------------------------------------------------------------------ */
 
 /* B(k) = k^2 A(k), finite as k -> 0 where the p-k iteration of an
@@ -2083,19 +3288,19 @@ static int flt_aero_k2(const flt_opts *r, double a, double k, flutter_complex B[
     return FLUTTER_OK;
 }
 
-/* A root p (Im p >= 0; Re p >= 0 if real) of det[p^2 M + K/V^2 - B(k)] = 0:
-   the rank-th by frequency (rank 0 or 1) or, with rank < 0, the one nearest
-   the guess. */
-static int flt_pk_root(const flt_sec *s, const flt_opts *r, double V, double k, int rank,
-                       flutter_complex guess, flutter_complex *p)
+/* The section's p-k model: both roots p (Im p >= 0) of
+   det[p^2 M + (1 + i g) K / V^2 - B(k)] = 0, a quadratic in p^2. Structural
+   damping o->g as (1 + i g) K, so that at p = ik this is the K-method's
+   determinant with available damping g. */
+static int flt_sec_pkroots(const void *model, double V, double k, flutter_complex *z)
 {
-    flutter_complex B[4], d1, d2, A1, A0, P[2], z[2];
+    const flt_sec *s = (const flt_sec *)model;
+    const flt_opts *r = s->r;
+    flutter_complex B[4], d1, d2, A1, A0, P[2];
     double iv2 = 1.0 / (V * V), mx = s->mu * s->x;
     double A2 = s->mu * s->mu * (s->r2 - s->x * s->x);
     int st = flt_aero_k2(r, s->a, k, B), i;
     if (st != FLUTTER_OK) return st;
-    /* structural damping o->g as (1 + i g) K, so that at p = ik this is the
-       K-method's determinant with available damping g */
     d1 = flt_sub(flt_c(s->mu * s->s2 * iv2, r->g * s->mu * s->s2 * iv2), B[0]);
     d2 = flt_sub(flt_c(s->mu * s->r2 * iv2, r->g * s->mu * s->r2 * iv2), B[3]);
     A1 = flt_add(flt_add(flt_scale(d2, s->mu), flt_scale(d1, s->mu * s->r2)),
@@ -2105,119 +3310,9 @@ static int flt_pk_root(const flt_sec *s, const flt_opts *r, double V, double k, 
     for (i = 0; i < 2; ++i) {
         z[i] = flt_sqrt(P[i]);
         if (z[i].im < 0.0) z[i] = flt_scale(z[i], -1.0);
+        if (!flt_cfinite(z[i])) return FLUTTER_ENOCONV;
     }
-    if (rank >= 0) *p = (z[0].im <= z[1].im) == (rank == 0) ? z[0] : z[1];
-    else *p = flt_abs(flt_sub(z[0], guess)) <= flt_abs(flt_sub(z[1], guess)) ? z[0] : z[1];
-    return flt_cfinite(*p) ? FLUTTER_OK : FLUTTER_ENOCONV;
-}
-
-/* The p-k iteration's next k for the fixed point k = F(k), F(k) = kn: a
-   secant step on h(k) = F(k) - k once two iterates exist (the plain step
-   converges linearly, 10 to 20 steps to 1e-12, and crawls where F' is
-   near 1; the secant takes 4 to 6), the plain step where the secant would
-   leave the neighbourhood. *to_floor: the secant puts the fixed point at
-   or below the floor of the aerodynamics (k <= 2e-6; flt_aero_k2 freezes
-   k^2 A below 1e-6), where an aperiodic root's k = 0 lies. */
-static double flt_pk_next_k(int it, double k, double kn, double *kprev, double *hprev, int *to_floor)
-{
-    double hk = kn - k, knext = kn;
-    *to_floor = 0;
-    if (it > 1 && hk != *hprev) {
-        double ks = k - hk * (k - *kprev) / (hk - *hprev);
-        *to_floor = ks <= 2.0 * FLTI_K_FLOOR;
-        if (ks > 0.0 && FLUTTER_FABS(ks - kn) <= 0.5 * (FLUTTER_FABS(k) + FLUTTER_FABS(kn))) knext = ks;
-    }
-    *kprev = k;
-    *hprev = hk;
-    return knext;
-}
-
-/* h(k) = Im p(k) - k for one mode, the root nearest a fixed guess: the
-   function the fallback brackets. */
-typedef struct flt_pk_h {
-    const flt_sec *s;
-    const flt_opts *r;
-    double V;
-    int rank, evals;
-    flutter_complex guess, p;
-} flt_pk_h;
-
-static int flt_pk_h_fn(void *user, double k, double *fx)
-{
-    flt_pk_h *c = (flt_pk_h *)user;
-    int st = flt_pk_root(c->s, c->r, c->V, k, c->rank, c->guess, &c->p);
-    ++c->evals;
-    if (st != FLUTTER_OK) return st;
-    *fx = c->p.im - k;
     return FLUTTER_OK;
-}
-
-/* Iterates one mode to k = Im p from the guess p0, following the root of
-   the given rank, or (rank < 0) the root nearest the last iterate. */
-static int flt_pk_mode(const flt_sec *s, const flt_opts *r, double V, int rank, flutter_complex p0,
-                       flutter_complex *p, int *iterations)
-{
-    flutter_complex cur = p0, nxt;
-    double k = p0.im > 0.0 ? p0.im : 0.0, kprev = 0.0, hprev = 0.0;
-    int it, st, cap = r->max_iter / 2 > 0 ? r->max_iter / 2 : 1;
-    for (it = 1; it <= cap; ++it) {
-        double kn;
-        int to_floor;
-        if ((st = flt_pk_root(s, r, V, k, rank, cur, &nxt)) != FLUTTER_OK) return st;
-        kn = nxt.im;
-        cur = nxt;
-        if (FLUTTER_FABS(kn - k) <= r->tol * FLUTTER_FABS(kn) || kn == k) {
-            *p = nxt;
-            if (iterations) *iterations = it;
-            return FLUTTER_OK;
-        }
-        k = flt_pk_next_k(it, k, kn, &kprev, &hprev, &to_floor);
-        if (to_floor && kn <= 1e-3 * flt_abs(nxt) && it < r->max_iter) {
-            /* A nearly real root heading for k = 0, an aperiodic root's
-               fixed point, which may repel (Im p(k) > k for every small k):
-               the iterates would creep away from it. A root still real to
-               1e-3 at the floor is aperiodic to the model's resolution:
-               take it, with Im p = 0. */
-            flutter_complex pf;
-            if ((st = flt_pk_root(s, r, V, FLTI_K_FLOOR, rank, cur, &pf)) != FLUTTER_OK) return st;
-            if (FLUTTER_FABS(pf.im) <= 1e-3 * flt_abs(pf)) {
-                *p = flt_c(pf.re, 0.0);
-                if (iterations) *iterations = it + 1;
-                return FLUTTER_OK;
-            }
-        }
-    }
-    {
-        /* Where F(k) = Im p(k) has slope near or above 1 the iteration
-           crawls or runs away; bracket a zero of h = F(k) - k on a
-           geometric grid around the start (k0 10^(j/6 - 3), j = 0..24: six
-           points a decade from 1e-3 k0 to 10 k0), the sign change nearest
-           the start (j = 18), and take Brent's root: with the rest of
-           max_iter after the grid and the final evaluation, so the cap holds. */
-        enum { NGRID = 25, JSTART = 18 };
-        flt_pk_h c;
-        double k0 = p0.im > 0.0 ? p0.im : 1e-3, kl = 0.0, hl = 0.0, ka = 0.0, kb = 0.0, ha = 0.0, hb = 0.0, kr;
-        int j, best = NGRID, brent_cap = r->max_iter - cap - (NGRID + 1);
-        c.s = s; c.r = r; c.V = V; c.rank = rank; c.guess = p0; c.evals = 0;
-        if (brent_cap < 1) return FLUTTER_ENOCONV;
-        for (j = 0; j < NGRID; ++j) {
-            double kk = k0 * FLUTTER_POW(10.0, -3.0 + (double)j / 6.0), hk;
-            if ((st = flt_pk_h_fn(&c, kk, &hk)) != FLUTTER_OK) return st;
-            if (j > 0 && (hk < 0.0) != (hl < 0.0)) {
-                int d = j - JSTART >= 0 ? j - JSTART : JSTART - j;   /* |ln(kk/k0)| in sixths of a decade */
-                if (d < best) { best = d; ka = kl; kb = kk; ha = hl; hb = hk; }
-            }
-            kl = kk;
-            hl = hk;
-        }
-        if (best == NGRID) return FLUTTER_ENOCONV;
-        st = flt_brent(flt_pk_h_fn, &c, ka, kb, ha, hb, r->tol, brent_cap, &kr);
-        if (st != FLUTTER_OK) return st;
-        if ((st = flt_pk_h_fn(&c, kr, &hl)) != FLUTTER_OK) return st;
-        *p = c.p;
-        if (iterations) *iterations = cap + c.evals;
-        return FLUTTER_OK;
-    }
 }
 
 /* Wind-off coupled natural frequencies Omega_1 <= Omega_2 of M, K. */
@@ -2232,6 +3327,33 @@ static void flt_natural_freqs(const flt_sec *s, double om[2])
     om[1] = FLUTTER_SQRT(w1 < w2 ? w2 : w1);
 }
 
+typedef struct flt_sec_models {
+    flt_sec c;
+    flt_opts r;
+    flt_kmodel km;
+    flt_pkmodel pm;
+    double om[2];
+} flt_sec_models;
+
+static int flt_sec_pk_setup(const flutter_section *s, const flutter_options *o, flt_sec_models *x)
+{
+    int st = flt_section_setup(s, o, &x->c, &x->r);
+    if (st != FLUTTER_OK) return st;
+    flt_natural_freqs(&x->c, x->om);
+    flt_sec_kmodel(&x->c, &x->km);
+    x->km.deriv = 0;
+    x->pm.model = &x->c;
+    x->pm.roots = flt_sec_pkroots;
+    x->pm.vec = 0;
+    x->pm.n = 2;
+    x->pm.uref = 1.0;
+    x->pm.kfloor = FLTI_K_FLOOR;
+    x->pm.wn = x->om;
+    x->pm.km = &x->km;
+    x->pm.fscale = 1.0;
+    return FLUTTER_OK;
+}
+
 static void flt_mode_out(double V, flutter_complex p, int it, flutter_mode *m)
 {
     m->freq = V * p.im;
@@ -2243,17 +3365,19 @@ static void flt_mode_out(double V, flutter_complex p, int it, flutter_mode *m)
 FLUTTER_DEF int flutter_pk(const flutter_section *s, double speed, const flutter_options *o,
                            flutter_mode modes[2])
 {
-    flt_sec c;
-    flt_opts r;
-    double om[2];
+    flt_sec_models x;
     flutter_complex p[2];
     int st, i, it[2];
     if (!modes || !flt_speed_ok(speed)) return FLUTTER_EINVAL;
-    if ((st = flt_check_section(s, &c)) != FLUTTER_OK) return st;
-    if ((st = flt_resolve_options(o, &r)) != FLUTTER_OK) return st;
-    flt_natural_freqs(&c, om);
+    if ((st = flt_sec_pk_setup(s, o, &x)) != FLUTTER_OK) return st;
     for (i = 0; i < 2; ++i) {
-        st = flt_pk_mode(&c, &r, speed, i, flt_c(0.0, om[i] / speed), &p[i], &it[i]);
+        st = flt_pk_mode(&x.pm, &x.r, speed, i, flt_c(0.0, x.om[i] / speed), 0, 0, &p[i], &it[i]);
+        if (st != FLUTTER_OK) return st;
+    }
+    if (flt_pk_same(p[0], p[1])) {
+        /* both ranks met on one fixed point: the higher-rank mode takes
+           another */
+        st = flt_pk_mode(&x.pm, &x.r, speed, -1, flt_c(0.0, x.om[1] / speed), &p[0], 1, &p[1], &it[1]);
         if (st != FLUTTER_OK) return st;
     }
     i = p[0].im > p[1].im;   /* sort by frequency */
@@ -2262,234 +3386,639 @@ FLUTTER_DEF int flutter_pk(const flutter_section *s, double speed, const flutter
     return FLUTTER_OK;
 }
 
-/* Follows both modes from speed to speed: each starts from its own last root
-   scaled to the new speed (p = s b/U), so the labels follow the eigenvalue. */
-static int flt_pk_step(const flt_sec *s, const flt_opts *r, double V, const flutter_complex prev[2],
-                       double Vprev, flutter_complex cur[2], int it[2])
+/* Static divergence: det[K / V^2 - B(0)] = 0 with B(0) = lim k^2 A(k), a
+   quadratic in w = 1/V^2, (mu s2 w - B0)(mu r2 w - B3) - B1 B2 = 0; the
+   largest positive root is the lowest divergence speed. Theodorsen's
+   limits are exact (l_alpha k^2 -> -2 C(0), m_alpha k^2 -> (1 + 2a) C(0),
+   C(0) = 1/beta, the rest -> 0); user aerodynamics are extrapolated to
+   k = 0 from three small k (flt_extrap0). Structural damping, which has no meaning at zero
+   frequency, is not read. *V = HUGE_VAL where the section never diverges. */
+static int flt_sec_divergence(const flt_sec *s, const flt_opts *r, double *V)
 {
-    int i, st;
-    for (i = 0; i < 2; ++i) {
-        flutter_complex g = flt_scale(prev[i], Vprev / V);   /* same s = p V */
-        if ((st = flt_pk_mode(s, r, V, -1, g, &cur[i], &it[i])) != FLUTTER_OK) return st;
+    double B0, B1, B2, B3, qa, qb, qc, w = -1.0;
+    *V = HUGE_VAL;
+    if (r->aero) {
+        flutter_complex B[3][4];
+        int st, q, i;
+        for (q = 0; q < 3; ++q) {
+            double k = FLTI_K_EXTRAP * (double)(1 << q);
+            if ((st = flt_aero(r, s->a, k, B[q])) != FLUTTER_OK) return st;
+            for (i = 0; i < 4; ++i) B[q][i] = flt_scale(B[q][i], k * k);
+        }
+        for (i = 0; i < 4; ++i) B[0][i] = flt_extrap0(B[0][i], B[1][i], B[2][i]);
+        B0 = B[0][0].re; B1 = B[0][1].re; B2 = B[0][2].re; B3 = B[0][3].re;
+    } else {
+        B0 = 0.0; B1 = -2.0 * r->inv_beta; B2 = 0.0; B3 = (1.0 + 2.0 * s->a) * r->inv_beta;
     }
-    return FLUTTER_OK;
-}
-
-typedef struct flt_pk_bracket {
-    const flt_sec *s;
-    const flt_opts *r;
-    double V0, V1;
-    flutter_complex p0, p1, p;   /* ends (as s/w_alpha), and the last root */
-} flt_pk_bracket;
-
-static int flt_pk_decay(void *user, double V, double *fx)
-{
-    flt_pk_bracket *b = (flt_pk_bracket *)user;
-    double t = (V - b->V0) / (b->V1 - b->V0);
-    flutter_complex sg = flt_add(b->p0, flt_scale(flt_sub(b->p1, b->p0), t));
-    int it, st = flt_pk_mode(b->s, b->r, V, -1, flt_scale(sg, 1.0 / V), &b->p, &it);
-    if (st != FLUTTER_OK) return st;
-    *fx = V * b->p.re;
-    return FLUTTER_OK;
-}
-
-/* Is the speed step from c to t doubtful? Both modes on one root; a
-   prediction that misses by 0.3 of the modes' separation; a decay that may
-   cross zero and come back inside the step: the parabola through the last
-   three points peaks across zero in it or, with two points only, the decay
-   rises to within its own change of zero. (s = p V; sp NULL at the start.) */
-static int flt_pk_doubtful(const flutter_complex *sp, double Vp, const flutter_complex sc[2], double Vc,
-                           const flutter_complex st_[2], double Vt, const flutter_complex pred[2])
-{
-    double sep = flt_abs2(flt_sub(st_[0], st_[1])), sepc = flt_abs2(flt_sub(sc[0], sc[1]));
-    int i;
-    if (sepc < sep) sep = sepc;
-    if (sep <= 1e-16 * (flt_abs2(st_[0]) + flt_abs2(st_[1]))) return 1;
-    for (i = 0; i < 2; ++i) {
-        double dc = sc[i].re, dt = st_[i].re;
-        if (flt_abs2(flt_sub(st_[i], pred[i])) > 0.09 * sep) return 1;
-        if ((dc < 0.0) != (dt < 0.0)) continue;         /* bracketed */
-        if (!sp) {
-            if (dt > dc && FLUTTER_FABS(dt) < dt - dc) return 1;
-        } else {
-            double d1 = (dc - sp[i].re) / (Vc - Vp), d2 = (dt - dc) / (Vt - Vc), curv = (d2 - d1) / (Vt - Vp);
-            if (curv != 0.0) {
-                double vv = 0.5 * (Vc + Vt) - 0.5 * d2 / curv;
-                if (vv > Vc && vv < Vt) {
-                    double fv = dc + (vv - Vc) * (d2 + curv * (vv - Vt));
-                    if ((fv < 0.0) != (dc < 0.0)) return 1;
-                }
-            }
+    qa = s->mu * s->mu * s->s2 * s->r2;
+    qb = -(s->mu * s->s2 * B3 + s->mu * s->r2 * B0);
+    qc = B0 * B3 - B1 * B2;
+    if (qa == 0.0) {
+        if (qb != 0.0) w = -qc / qb;
+    } else {
+        double d = qb * qb - 4.0 * qa * qc;
+        if (d >= 0.0) {
+            double q = -0.5 * (qb + (qb >= 0.0 ? 1.0 : -1.0) * FLUTTER_SQRT(d)), w1 = q / qa, w2 = q != 0.0 ? qc / q : 0.0;
+            w = w1 > w2 ? w1 : w2;
         }
     }
-    return 0;
+    if (w > 0.0 && flt_finite(w)) *V = 1.0 / FLUTTER_SQRT(w);
+    return FLUTTER_OK;
 }
 
-/* At the p-k flutter point p = ik, which is the K-method's crossing of
-   g = o->g. Once the speed sweep brackets an onset between (Vc, kc) and
-   (Vt, kt), Brent on k along the K-method branch nearest in speed finds it
-   with one root per step instead of a p-k iteration per step. *found is 0
-   where the K-method does not bracket it there; the caller then refines
-   on V. */
-static int flt_pk_refine_k(const flt_sec *s, const flt_opts *r, double Vc, double kc, double Vt, double kt,
-                           flutter_point *out, int *found)
+FLUTTER_DEF int flutter_divergence(const flutter_section *s, const flutter_options *o, flutter_point *out)
 {
-    flutter_complex Y0[2], Y1[2];
-    flt_bracket br;
-    double f0, f1, kr, V, lo = Vc < Vt ? Vc : Vt, hi = Vc < Vt ? Vt : Vc;
-    int st, i0, i1;
-    *found = 0;
-    if (!(kc > 0.0) || !(kt > 0.0) || kc == kt) return FLUTTER_OK;
-    if ((st = flt_y_roots(s, r, kc, Y0)) != FLUTTER_OK) return st;
-    if ((st = flt_y_roots(s, r, kt, Y1)) != FLUTTER_OK) return st;
-    if (!flt_x_valid(Y0[0]) && !flt_x_valid(Y0[1])) return FLUTTER_OK;
-    if (!flt_x_valid(Y1[0]) && !flt_x_valid(Y1[1])) return FLUTTER_OK;
-    /* V = 1/sqrt(Re Y): the branch whose speed is nearer the sweep's */
-    i0 = !flt_x_valid(Y0[0]) || (flt_x_valid(Y0[1]) && FLUTTER_FABS(Y0[1].re - 1.0 / (Vc * Vc))
-                                                           < FLUTTER_FABS(Y0[0].re - 1.0 / (Vc * Vc)));
-    i1 = !flt_x_valid(Y1[0]) || (flt_x_valid(Y1[1]) && FLUTTER_FABS(Y1[1].re - 1.0 / (Vt * Vt))
-                                                           < FLUTTER_FABS(Y1[0].re - 1.0 / (Vt * Vt)));
-    if (i0 != i1) return FLUTTER_OK;    /* the ends are on different K-method branches */
-    f0 = Y0[i0].im / Y0[i0].re - r->g;
-    f1 = Y1[i1].im / Y1[i1].re - r->g;
-    if ((f0 < 0.0) == (f1 < 0.0)) return FLUTTER_OK;
-    br.s = s; br.r = r; br.k0 = kc; br.k1 = kt;
-    br.X0 = Y0[i0]; br.X1 = Y1[i1]; br.X = Y1[i1]; br.kX = kt;
-    if ((st = flt_brent(flt_bracket_g, &br, kc, kt, f0, f1, r->tol, r->max_iter, &kr)) != FLUTTER_OK) return st;
-    if (kr != br.kX && (st = flt_bracket_root(&br, kr)) != FLUTTER_OK) return st;
-    if (!flt_x_valid(br.X) || !flt_is_root(br.X.im / br.X.re - r->g, f0, f1)) return FLUTTER_OK;
-    V = 1.0 / FLUTTER_SQRT(br.X.re);
-    if (!(V >= lo * (1.0 - 1e-9)) || !(V <= hi * (1.0 + 1e-9))) return FLUTTER_OK;
+    flt_sec c;
+    flt_opts r;
+    double V;
+    int st;
+    if (!out) return FLUTTER_EINVAL;
+    if ((st = flt_section_setup(s, o, &c, &r)) != FLUTTER_OK) return st;
+    if ((st = flt_sec_divergence(&c, &r, &V)) != FLUTTER_OK) return st;
+    if (!(V < HUGE_VAL)) return FLUTTER_NO_FLUTTER;
     out->speed = V;
-    out->k = kr;
-    out->freq = V * kr;
+    out->freq = 0.0;
+    out->k = 0.0;
+    out->branch = 0;
     out->onset = 1;
-    out->divergence = 0;
-    *found = 1;
+    out->divergence = 1;
+    return FLUTTER_OK;
+}
+
+/* The first instability of a p-k sweep: its first onset, or the static
+   divergence where that comes first; a mode lost before either is ENOCONV. */
+static int flt_pk_first(const flt_sink *w, double lost, double vd, double v_lo, double v_hi, flt_cross *best)
+{
+    double vf = w->have_best ? w->best.speed : HUGE_VAL;
+    if (vd < v_lo) return FLUTTER_EUNSTABLE;
+    if (vd <= v_hi && vd <= vf && vd <= lost) {
+        best->speed = vd;
+        best->freq = best->k = 0.0;
+        best->branch = 0;
+        best->onset = 1;
+        best->divergence = 1;
+        return FLUTTER_OK;
+    }
+    if (w->unstable_start) return FLUTTER_EUNSTABLE;
+    if (lost < vf) return FLUTTER_ENOCONV;
+    if (!w->have_best) return FLUTTER_NO_FLUTTER;
+    *best = w->best;
     return FLUTTER_OK;
 }
 
 FLUTTER_DEF int flutter_pk_method(const flutter_section *s, const flutter_options *o, flutter_point *out)
 {
-    /* The speed grid of v_points intervals, walked FLTI_COARSE steps at a
-       time; a doubtful step is halved (down to one grid step) and the step
-       grows back after each accepted one. Each step starts the modes from
-       the last accepted roots, so a rejected far point is recomputed from
-       nearer, not reused. */
-    flt_sec c;
-    flt_opts r;
-    double om[2], Vc, Vp = 0.0;
-    flutter_complex pc[2], pt[2], sc[2], sp[2], stt[2], pred[2];
-    flutter_point res;   /* *out only on success */
-    int st, i, it[2], jc = 0, jp = -1, step = FLTI_COARSE;
+    flt_sec_models x;
+    flt_sink w;
+    flt_cross best;
+    double lost, vd;
+    int st;
     if (!out) return FLUTTER_EINVAL;
-    if ((st = flt_check_section(s, &c)) != FLUTTER_OK) return st;
-    if ((st = flt_resolve_options(o, &r)) != FLUTTER_OK) return st;
-    flt_natural_freqs(&c, om);
-    Vc = r.v_min;
-    for (i = 0; i < 2; ++i) {
-        st = flt_pk_mode(&c, &r, Vc, i, flt_c(0.0, om[i] / Vc), &pc[i], &it[i]);
-        if (st != FLUTTER_OK) return st;
-        sc[i] = flt_scale(pc[i], Vc);
-        if (sc[i].re > 0.0) return FLUTTER_EUNSTABLE;
-    }
-    while (jc < r.v_points) {
-        int jt = jc + step < r.v_points ? jc + step : r.v_points;
-        double Vt = flt_sweep_v(&r, jt), best = HUGE_VAL;
-        for (i = 0; i < 2; ++i) {
-            flutter_complex g;
-            pred[i] = jp >= 0 ? flt_add(sc[i], flt_scale(flt_sub(sc[i], sp[i]), (Vt - Vc) / (Vc - Vp))) : sc[i];
-            /* start from the extrapolated root: two or three iterations fewer */
-            g = flt_scale(pred[i], 1.0 / Vt);
-            if (g.im < 0.0) g = flt_scale(pc[i], Vc / Vt);
-            if ((st = flt_pk_mode(&c, &r, Vt, -1, g, &pt[i], &it[i])) != FLUTTER_OK) return st;
-            stt[i] = flt_scale(pt[i], Vt);
-        }
-        if (jt - jc > 1 && flt_pk_doubtful(jp >= 0 ? sp : 0, Vp, sc, Vc, stt, Vt, pred)) {
-            step = (jt - jc) / 2;
-            continue;
-        }
-        for (i = 0; i < 2; ++i) {
-            flt_pk_bracket b;
-            flutter_point fk;
-            double Vr;
-            int found;
-            if (!(sc[i].re < 0.0 && stt[i].re >= 0.0)) continue;
-            st = flt_pk_refine_k(&c, &r, Vc, pc[i].im, Vt, pt[i].im, &fk, &found);
-            if (st != FLUTTER_OK) return st;
-            if (found) {
-                if (fk.speed < best) {
-                    best = fk.speed;
-                    res = fk;
-                    res.branch = i;
-                }
-                continue;
-            }
-            b.s = &c; b.r = &r; b.V0 = Vc; b.V1 = Vt;
-            b.p0 = sc[i];
-            b.p1 = stt[i];
-            st = flt_brent(flt_pk_decay, &b, Vc, Vt, sc[i].re, stt[i].re, r.tol, r.max_iter, &Vr);
-            if (st != FLUTTER_OK) return st;
-            if (Vr < best) {
-                double dummy;
-                if ((st = flt_pk_decay(&b, Vr, &dummy)) != FLUTTER_OK) return st;
-                best = Vr;
-                res.speed = Vr;
-                res.k = b.p.im;
-                res.freq = Vr * b.p.im;
-                res.branch = i;
-                res.onset = 1;
-                res.divergence = b.p.im == 0.0;
-            }
-        }
-        if (best < HUGE_VAL) {
-            *out = res;
-            return FLUTTER_OK;
-        }
-        for (i = 0; i < 2; ++i) {
-            sp[i] = sc[i];
-            sc[i] = stt[i];
-            pc[i] = pt[i];
-        }
-        Vp = Vc;
-        Vc = Vt;
-        jp = jc;
-        jc = jt;
-        step = 2 * step < FLTI_COARSE ? 2 * step : FLTI_COARSE;
-    }
-    return FLUTTER_NO_FLUTTER;
+    if ((st = flt_sec_pk_setup(s, o, &x)) != FLUTTER_OK) return st;
+    if ((st = flt_sec_divergence(&x.c, &x.r, &vd)) != FLUTTER_OK) return st;
+    flt_sink_init(&w);
+    if ((st = flt_pk_sweep(&x.pm, &x.r, &w, 0, 0, 0, &lost)) != FLUTTER_OK) return st;
+    if ((st = flt_pk_first(&w, lost, vd, x.r.v_min, x.r.v_max, &best)) != FLUTTER_OK) return st;
+    flt_point_from(&best, out);
+    return FLUTTER_OK;
 }
 
 FLUTTER_DEF int flutter_pk_table(const flutter_section *s, const flutter_options *o, const double *speeds,
                                  int n, flutter_mode *modes)
 {
-    flt_sec c;
-    flt_opts r;
-    double om[2];
+    flt_sec_models x;
     flutter_complex prev[2], cur[2];
     int st, i, j, it[2];
     if (!speeds || !modes || n < 1) return FLUTTER_EINVAL;
-    if ((st = flt_check_section(s, &c)) != FLUTTER_OK) return st;
-    if ((st = flt_resolve_options(o, &r)) != FLUTTER_OK) return st;
+    if ((st = flt_sec_pk_setup(s, o, &x)) != FLUTTER_OK) return st;
     for (j = 0; j < n; ++j)
         if (!flt_speed_ok(speeds[j])) return FLUTTER_EINVAL;
-    flt_natural_freqs(&c, om);
     for (j = 0; j < n; ++j) {
         if (j == 0) {
+            flutter_mode m0[2];
+            if ((st = flutter_pk(s, speeds[0], o, m0)) != FLUTTER_OK) return st;
             for (i = 0; i < 2; ++i) {
-                st = flt_pk_mode(&c, &r, speeds[0], i, flt_c(0.0, om[i] / speeds[0]), &cur[i], &it[i]);
-                if (st != FLUTTER_OK) return st;
+                cur[i] = flt_c(m0[i].decay, m0[i].freq);
+                it[i] = m0[i].iterations;
             }
-        } else if ((st = flt_pk_step(&c, &r, speeds[j], prev, speeds[j - 1], cur, it)) != FLUTTER_OK) {
+        } else if ((st = flt_pk_follow(&x.pm, &x.r, speeds[j - 1], prev, speeds[j], cur, it, 0)) != FLUTTER_OK) {
             return st;
         }
-        for (i = 0; i < 2; ++i) flt_mode_out(speeds[j], cur[i], it[i], &modes[2 * j + i]);
+        for (i = 0; i < 2; ++i) flt_mode_out(speeds[j], flt_scale(cur[i], 1.0 / speeds[j]), it[i], &modes[2 * j + i]);
         prev[0] = cur[0];
         prev[1] = cur[1];
     }
     return FLUTTER_OK;
 }
 
+/* ------------------------------------------------------------------------ */
+/* Modal systems: checks, Q(k) by callback or table                         */
+/* ------------------------------------------------------------------------ */
+
+/* A checked modal system: one LU (of Kc for the K-method, of M for p-k,
+   whichever the solver needs: one n x n complex copy, not three) and the
+   wind-off natural frequencies. Kc = diag(1 + i g) K is formed where used. */
+typedef struct flt_modal {
+    const flutter_modal *m;
+    const flt_opts *r;
+    int n;
+    flutter_complex LU[FLTI_NMAX * FLTI_NMAX];
+    int piv[FLTI_NMAX];
+    double wn[FLTI_NMAX];   /* wind-off natural frequencies, rising */
+} flt_modal;
+
+#define FLTI_LU_KC 0
+#define FLTI_LU_M 1
+
+static flutter_complex flt_modal_kc(const flt_modal *c, int i, int j)
+{
+    const flutter_modal *m = c->m;
+    double gi = (m->g ? m->g[i] : 0.0) + c->r->g, kij = m->stiffness[i * c->n + j];
+    return flt_c(kij, gi * kij);
+}
+
+/* Natural frequencies: eigenvalues of M^{-1} K, in a frame of their own. */
+static int flt_modal_wn(flt_modal *c)
+{
+    flutter_complex A[FLTI_NMAX * FLTI_NMAX], lam[FLTI_NMAX];
+    const flutter_modal *m = c->m;
+    int n = c->n, i, j, st;
+    for (i = 0; i < n * n; ++i) c->LU[i] = flt_c(m->mass[i], 0.0);
+    if (!flt_lu(n, c->LU, c->piv)) return FLUTTER_EINVAL;
+    for (i = 0; i < n * n; ++i) A[i] = flt_c(m->stiffness[i], 0.0);
+    flt_lu_solve_matrix(n, c->LU, c->piv, A);
+    if ((st = flt_eig(n, A, lam)) != FLUTTER_OK) return st;
+    for (i = 0; i < n; ++i) c->wn[i] = FLUTTER_SQRT(lam[i].re > 0.0 ? lam[i].re : 0.0);
+    for (i = 1; i < n; ++i) {
+        double t = c->wn[i];
+        for (j = i; j > 0 && c->wn[j - 1] > t; --j) c->wn[j] = c->wn[j - 1];
+        c->wn[j] = t;
+    }
+    return c->wn[0] > 0.0 ? FLUTTER_OK : FLUTTER_EINVAL;
+}
+
+static int flt_modal_check(const flutter_modal *m, const flt_opts *r, int which, flt_modal *c)
+{
+    int n, i, j, st;
+    if (!m || m->n < 1 || m->n > FLTI_NMAX || !m->mass || !m->stiffness) return FLUTTER_EINVAL;
+    n = m->n;
+    if (!flt_finite(m->b) || !(m->b > 0.0) || !flt_finite(m->rho) || !(m->rho > 0.0) || !flt_finite(m->mach)
+        || !(m->mach >= 0.0))
+        return FLUTTER_EINVAL;
+    if (!flt_spd(n, m->mass) || !flt_spd(n, m->stiffness)) return FLUTTER_EINVAL;
+    if (m->g)
+        for (i = 0; i < n; ++i)
+            if (!flt_finite(m->g[i])) return FLUTTER_EINVAL;
+    if (!m->aero) {
+        if (m->table_count < 2 || m->table_count > FLUTTER_MAX_TABLE || !m->table_k || !m->table_Q) return FLUTTER_EINVAL;
+        if (m->table_interp != FLUTTER_INTERP_LINEAR && m->table_interp != FLUTTER_INTERP_SPLINE) return FLUTTER_EINVAL;
+        for (i = 0; i < m->table_count; ++i) {
+            /* k beyond 1e6 (the solvers search k <= 1e3) would put the
+               spline's 1/h^2 out of the double range */
+            if (!(m->table_k[i] >= 0.0) || !(m->table_k[i] <= 1e6)) return FLUTTER_EINVAL;
+            if (i > 0 && !(m->table_k[i] > m->table_k[i - 1] * (1.0 + 1e-12) + 1e-300)) return FLUTTER_EINVAL;
+            for (j = 0; j < n * n; ++j)
+                if (!flt_cfinite(m->table_Q[i * n * n + j])) return FLUTTER_EINVAL;
+        }
+    }
+    c->m = m;
+    c->r = r;
+    c->n = n;
+    if ((st = flt_modal_wn(c)) != FLUTTER_OK) return st;
+    if (which == FLTI_LU_KC) {
+        for (i = 0; i < n; ++i)
+            for (j = 0; j < n; ++j) c->LU[i * n + j] = flt_modal_kc(c, i, j);
+        if (!flt_lu(n, c->LU, c->piv)) return FLUTTER_EINVAL;
+    }
+    /* FLTI_LU_M: flt_modal_wn left the LU of M */
+    return FLUTTER_OK;
+}
+
+/* Interpolation weights on the table's knots at k: linear, or the natural
+   cubic spline written as the linear map from knot values to s(k). */
+static int flt_table_weights(const flutter_modal *m, double k, double *w)
+{
+    const double *x = m->table_k;
+    int T = m->table_count, i, j, lo = 0;
+    double span = x[T - 1] - x[0], h, t;
+    if (!(k >= x[0] - 1e-12 * span) || !(k <= x[T - 1] + 1e-12 * span)) return FLUTTER_ERANGE;
+    while (lo < T - 2 && k > x[lo + 1]) ++lo;
+    h = x[lo + 1] - x[lo];
+    t = (k - x[lo]) / h;
+    if (t < 0.0) t = 0.0;
+    if (t > 1.0) t = 1.0;
+    for (j = 0; j < T; ++j) w[j] = 0.0;
+    w[lo] = 1.0 - t;
+    w[lo + 1] = t;
+    if (m->table_interp == FLUTTER_INTERP_SPLINE && T > 2) {
+        /* s = (1-t) y_lo + t y_lo+1 + C M_lo + D M_lo+1 with the second
+           derivatives M = T^{-1} R y (M_0 = M_T-1 = 0); so the M-part adds
+           R^T z, T z = (C e_lo + D e_lo+1) on the interior knots. */
+        double diag[FLUTTER_MAX_TABLE], off[FLUTTER_MAX_TABLE], z[FLUTTER_MAX_TABLE], cp[FLUTTER_MAX_TABLE];
+        double C = h * h / 6.0 * ((1.0 - t) * (1.0 - t) * (1.0 - t) - (1.0 - t)), D = h * h / 6.0 * (t * t * t - t);
+        int ni = T - 2;
+        for (i = 0; i < ni; ++i) {
+            double h0 = x[i + 1] - x[i], h1 = x[i + 2] - x[i + 1];
+            diag[i] = 2.0 * (h0 + h1);
+            off[i] = h1;                 /* T[i][i+1] = T[i+1][i] */
+            z[i] = 0.0;
+        }
+        if (lo >= 1 && lo <= T - 2) z[lo - 1] += C;
+        if (lo + 1 >= 1 && lo + 1 <= T - 2) z[lo] += D;
+        /* Thomas algorithm on the symmetric tridiagonal system */
+        cp[0] = off[0] / diag[0];
+        z[0] = z[0] / diag[0];
+        for (i = 1; i < ni; ++i) {
+            double den = diag[i] - off[i - 1] * cp[i - 1];
+            cp[i] = off[i] / den;
+            z[i] = (z[i] - off[i - 1] * z[i - 1]) / den;
+        }
+        for (i = ni - 2; i >= 0; --i) z[i] -= cp[i] * z[i + 1];
+        /* R row j (interior knot j+1): 6/h_j at j, -6/h_j - 6/h_j+1 at j+1, 6/h_j+1 at j+2 */
+        for (i = 0; i < ni; ++i) {
+            double h0 = x[i + 1] - x[i], h1 = x[i + 2] - x[i + 1];
+            w[i] += 6.0 / h0 * z[i];
+            w[i + 1] -= (6.0 / h0 + 6.0 / h1) * z[i];
+            w[i + 2] += 6.0 / h1 * z[i];
+        }
+    }
+    return FLUTTER_OK;
+}
+
+static int flt_modal_Q(const flutter_modal *m, double k, flutter_complex *Q)
+{
+    int n = m->n, i, j, st;
+    if (!(k >= 0.0) || !flt_finite(k)) return FLUTTER_ENOCONV;
+    FLUTTER_AERO_HOOK(k);
+    if (m->aero) {
+        return m->aero(m->aero_user, k, m->mach, Q) != 0 || !flt_cfinite_all(Q, n * n) ? FLUTTER_ECALLBACK
+                                                                                      : FLUTTER_OK;
+    } else {
+        double w[FLUTTER_MAX_TABLE];
+        if ((st = flt_table_weights(m, k, w)) != FLUTTER_OK) return st;
+        for (i = 0; i < n * n; ++i) Q[i] = flt_c(0.0, 0.0);
+        for (j = 0; j < m->table_count; ++j) {
+            if (w[j] == 0.0) continue;
+            for (i = 0; i < n * n; ++i) Q[i] = flt_add(Q[i], flt_scale(m->table_Q[j * n * n + i], w[j]));
+        }
+        if (!flt_cfinite_all(Q, n * n)) return FLUTTER_EINVAL;   /* entries near DBL_MAX */
+    }
+    return FLUTTER_OK;
+}
+
+FLUTTER_DEF int flutter_modal_aero(const flutter_modal *m, double k, flutter_complex *Q)
+{
+    flt_opts r;
+    flt_modal c;
+    int st;
+    if (!Q || !flt_finite(k) || !(k >= 0.0)) return FLUTTER_EINVAL;
+    if ((st = flt_resolve_options(0, &r)) != FLUTTER_OK) return st;
+    if ((st = flt_modal_check(m, &r, FLTI_LU_M, &c)) != FLUTTER_OK) return st;
+    return flt_modal_Q(m, k, Q);
+}
+
+/* ------------------------------------------------------------------------ */
+/* Modal K-method: [M + rho b^2/(2 k^2) Q(k)] eta = lambda Kc eta,           */
+/* lambda = (1 + i g)/w^2                                                    */
+/* ------------------------------------------------------------------------ */
+
+/* The modal K-method model: the eigenvalues nu = 1/lambda of
+   A^{-1} Kc, A = M + rho b^2 Q(k)/(2 k^2) (LU per k, so no factorisation is
+   kept), as Y = k^2 lambda / b^2 = (1 + i g) / U^2. */
+static int flt_modal_kroots(const void *model, double k, flutter_complex *Y, flutter_complex *dY)
+{
+    const flt_modal *c = (const flt_modal *)model;
+    const flutter_modal *m = c->m;
+    flutter_complex A[FLTI_NMAX * FLTI_NMAX], X[FLTI_NMAX * FLTI_NMAX];
+    int piv[FLTI_NMAX], n = c->n, i, j, st;
+    double f = m->rho * m->b * m->b / (2.0 * k * k), sc = k * k / (m->b * m->b);
+    (void)dY;
+    if ((st = flt_modal_Q(m, k, A)) != FLUTTER_OK) return st;
+    for (i = 0; i < n * n; ++i) A[i] = flt_add(flt_c(m->mass[i], 0.0), flt_scale(A[i], f));
+    if (!flt_cfinite_all(A, n * n) || !flt_lu(n, A, piv)) return FLUTTER_ENOCONV;
+    for (i = 0; i < n; ++i)
+        for (j = 0; j < n; ++j) X[i * n + j] = flt_modal_kc(c, i, j);
+    flt_lu_solve_matrix(n, A, piv, X);
+    if ((st = flt_eig(n, X, Y)) != FLUTTER_OK) return st;
+    for (i = 0; i < n; ++i) {
+        /* lambda = 1/nu; nu = 0 has no frequency */
+        Y[i] = flt_abs2(Y[i]) > 0.0 ? flt_scale(flt_div(flt_c(1.0, 0.0), Y[i]), sc) : flt_c(0.0, 0.0);
+        if (!flt_cfinite(Y[i])) Y[i] = flt_c(0.0, 0.0);
+    }
+    return FLUTTER_OK;
+}
+
+static void flt_modal_kmodel(const flt_modal *c, flt_kmodel *km)
+{
+    km->model = c;
+    km->roots = flt_modal_kroots;
+    km->n = c->n;
+    km->deriv = 0;
+    km->g = 0.0;                  /* the available damping is in Kc */
+    km->fscale = 1.0 / c->m->b;   /* omega = U k / b */
+}
+
+static int flt_modal_setup(const flutter_modal *m, const flutter_options *o, int which, flt_opts *r, flt_modal *c)
+{
+    int st = flt_resolve_options(o, r);
+    if (st != FLUTTER_OK) return st;
+    return flt_modal_check(m, r, which, c);
+}
+
+static int flt_modal_k_solve(const flutter_modal *m, const flutter_options *o, flt_sink *w)
+{
+    flt_opts r;
+    flt_modal c;
+    flt_kmodel km;
+    flutter_complex ws[FLTI_KSLOTS * FLTI_NMAX];
+    int st = flt_modal_setup(m, o, FLTI_LU_M, &r, &c);
+    if (st != FLUTTER_OK) return st;
+    flt_modal_kmodel(&c, &km);
+    return flt_k_solve(&km, &r, w, ws);
+}
+
+FLUTTER_DEF int flutter_modal_k_method(const flutter_modal *m, const flutter_options *o,
+                                       flutter_modal_point *out)
+{
+    flt_sink w;
+    int st;
+    if (!out) return FLUTTER_EINVAL;
+    flt_sink_init(&w);
+    if ((st = flt_modal_k_solve(m, o, &w)) != FLUTTER_OK) return st;
+    if (w.unstable_start) return FLUTTER_EUNSTABLE;
+    if (!w.have_best) return FLUTTER_NO_FLUTTER;
+    flt_modal_point_from(&w.best, out);
+    return FLUTTER_OK;
+}
+
+FLUTTER_DEF int flutter_modal_k_crossings(const flutter_modal *m, const flutter_options *o,
+                                          flutter_modal_point *out, int capacity, int *count)
+{
+    flt_sink w;
+    int st;
+    if (!count || capacity < 0 || (!out && capacity > 0)) return FLUTTER_EINVAL;
+    flt_sink_init(&w);
+    w.mpts = out;
+    w.cap = capacity;
+    if ((st = flt_modal_k_solve(m, o, &w)) != FLUTTER_OK) return st;
+    return flt_crossings_status(&w, capacity, out != 0, count);
+}
+
+typedef struct flt_modal_rows {
+    flutter_modal_vg_point *rows;
+    int n;
+    double b;
+} flt_modal_rows;
+
+static void flt_modal_row(void *user, int j, double k, const flutter_complex *Y)
+{
+    flt_modal_rows *t = (flt_modal_rows *)user;
+    flutter_modal_vg_point *row = &t->rows[j];
+    int i;
+    row->k = k;
+    for (i = 0; i < FLTI_NMAX; ++i) {
+        row->valid[i] = i < t->n && flt_z_valid(Y[i]);
+        if (row->valid[i]) {
+            row->speed[i] = 1.0 / FLUTTER_SQRT(Y[i].re);
+            row->omega[i] = row->speed[i] * k / t->b;
+            row->g[i] = Y[i].im / Y[i].re;
+        } else {
+            row->omega[i] = row->speed[i] = row->g[i] = 0.0;
+        }
+    }
+}
+
+FLUTTER_DEF int flutter_modal_vg_table(const flutter_modal *m, const flutter_options *o,
+                                       flutter_modal_vg_point *rows, int capacity, int *count)
+{
+    flt_opts r;
+    flt_modal c;
+    flt_kmodel km;
+    flt_modal_rows t;
+    flutter_complex ws[FLTI_KSLOTS * FLTI_NMAX];
+    int st;
+    if (!count || capacity < 0 || (!rows && capacity > 0)) return FLUTTER_EINVAL;
+    if ((st = flt_modal_setup(m, o, FLTI_LU_M, &r, &c)) != FLUTTER_OK) return st;
+    *count = r.k_points + 1;
+    if (!rows) return FLUTTER_OK;
+    if (capacity < r.k_points + 1) return FLUTTER_ESIZE;
+    flt_modal_kmodel(&c, &km);
+    t.rows = rows;
+    t.n = c.n;
+    t.b = m->b;
+    return flt_k_table(&km, &r, ws, flt_modal_row, &t);
+}
+
+/* ------------------------------------------------------------------------ */
+/* Modal p-k: [s^2 M + Kc - q Q(k)] eta = 0, k = b Im(s) / U                */
+/* ------------------------------------------------------------------------ */
+
+/* D = M^{-1}(q Q(k) - Kc), whose eigenvalues are s^2. */
+static int flt_modal_D(const flt_modal *c, double U, double k, flutter_complex *D)
+{
+    const flutter_modal *m = c->m;
+    double q = 0.5 * m->rho * U * U;
+    int n = c->n, i, j, st;
+    if ((st = flt_modal_Q(m, k, D)) != FLUTTER_OK) return st;
+    for (i = 0; i < n; ++i)
+        for (j = 0; j < n; ++j) D[i * n + j] = flt_sub(flt_scale(D[i * n + j], q), flt_modal_kc(c, i, j));
+    flt_lu_solve_matrix(n, c->LU, c->piv, D);
+    return FLUTTER_OK;
+}
+
+/* The modal p-k model: the roots p = s b / U (Im s >= 0). */
+static int flt_modal_pkroots(const void *model, double U, double k, flutter_complex *p)
+{
+    const flt_modal *c = (const flt_modal *)model;
+    flutter_complex D[FLTI_NMAX * FLTI_NMAX];
+    double f = c->m->b / U;
+    int i, st = flt_modal_D(c, U, k, D);
+    if (st != FLUTTER_OK) return st;
+    if ((st = flt_eig(c->n, D, p)) != FLUTTER_OK) return st;
+    for (i = 0; i < c->n; ++i) {
+        p[i] = flt_sqrt(p[i]);
+        if (p[i].im < 0.0) p[i] = flt_scale(p[i], -1.0);
+        p[i] = flt_scale(p[i], f);
+    }
+    return FLUTTER_OK;
+}
+
+/* The mode shape of root p at (U, k): the null vector of D - s^2 I. */
+static int flt_modal_pkvec(const void *model, double U, double k, flutter_complex p, flutter_complex *v)
+{
+    const flt_modal *c = (const flt_modal *)model;
+    flutter_complex D[FLTI_NMAX * FLTI_NMAX], s = flt_scale(p, U / c->m->b), s2 = flt_mul(s, s);
+    int i, st = flt_modal_D(c, U, k, D);
+    if (st != FLUTTER_OK) return st;
+    for (i = 0; i < c->n; ++i) D[i * c->n + i] = flt_sub(D[i * c->n + i], s2);
+    flt_nullvec(c->n, D, v);
+    return FLUTTER_OK;
+}
+
+typedef struct flt_modal_models {
+    flt_opts r;
+    flt_modal c;
+    flt_kmodel km;
+    flt_pkmodel pm;
+    double wn[FLTI_NMAX];   /* wind-off frequencies times b */
+} flt_modal_models;
+
+static int flt_modal_pk_setup(const flutter_modal *m, const flutter_options *o, flt_modal_models *x)
+{
+    int st = flt_modal_setup(m, o, FLTI_LU_M, &x->r, &x->c), i;
+    if (st != FLUTTER_OK) return st;
+    for (i = 0; i < x->c.n; ++i) x->wn[i] = x->c.wn[i] * m->b;
+    flt_modal_kmodel(&x->c, &x->km);
+    x->pm.model = &x->c;
+    x->pm.roots = flt_modal_pkroots;
+    x->pm.vec = flt_modal_pkvec;
+    x->pm.n = x->c.n;
+    x->pm.uref = m->b * x->c.wn[0];
+    x->pm.kfloor = !m->aero && m->table_k[0] > FLTI_K_FLOOR ? m->table_k[0] : FLTI_K_FLOOR;
+    x->pm.wn = x->wn;
+    x->pm.km = &x->km;
+    x->pm.fscale = 1.0 / m->b;
+    return FLUTTER_OK;
+}
+
+FLUTTER_DEF int flutter_modal_pk(const flutter_modal *m, double speed, const flutter_options *o,
+                                 flutter_mode *modes)
+{
+    flt_modal_models x;
+    flutter_complex p[FLTI_NMAX];
+    int st, i, j, it;
+    if (!modes || !flt_finite(speed) || !(speed > 0.0)) return FLUTTER_EINVAL;
+    if ((st = flt_modal_pk_setup(m, o, &x)) != FLUTTER_OK) return st;
+    for (i = 0; i < x.c.n; ++i) {
+        st = flt_pk_mode(&x.pm, &x.r, speed, i, flt_c(0.0, x.wn[i] / speed), 0, 0, &p[i], &it);
+        if (st != FLUTTER_OK) return st;
+        for (j = 0; j < i; ++j)
+            if (flt_pk_same(p[i], p[j])) break;
+        if (j < i) {
+            /* two ranks met on one fixed point: this one takes another */
+            st = flt_pk_mode(&x.pm, &x.r, speed, -1, flt_c(0.0, x.wn[i] / speed), p, i, &p[i], &it);
+            if (st != FLUTTER_OK) return st;
+        }
+        modes[i].freq = speed * p[i].im / m->b;
+        modes[i].decay = speed * p[i].re / m->b;
+        modes[i].k = p[i].im;
+        modes[i].iterations = it;
+    }
+    for (i = 1; i < x.c.n; ++i) {
+        flutter_mode t = modes[i];
+        for (j = i; j > 0 && modes[j - 1].freq > t.freq; --j) modes[j] = modes[j - 1];
+        modes[j] = t;
+    }
+    return FLUTTER_OK;
+}
+
+/* Static divergence of a modal system: K eta = q Re Q(0) eta, the
+   eigenvalues nu = 1/q of K^{-1} Re Q(0); the smallest q > 0 of a real
+   eigenvalue. Q(0): a table's first point (k = 0 there, or its lowest k),
+   or the callback extrapolated to k = 0 from three small k (flt_extrap0),
+   unless try0 and the callback itself answers at k = 0. *U = HUGE_VAL
+   where there is none. */
+static int flt_modal_div(const flt_modal *c, int try0, double *U)
+{
+    const flutter_modal *m = c->m;
+    flutter_complex Q[FLTI_NMAX * FLTI_NMAX], K[FLTI_NMAX * FLTI_NMAX], nu[FLTI_NMAX];
+    int piv[FLTI_NMAX], n = c->n, i, st;
+    double best = 0.0;
+    *U = HUGE_VAL;
+    if (!m->aero) {
+        if ((st = flt_modal_Q(m, m->table_k[0], Q)) != FLUTTER_OK) return st;
+    } else if (!try0 || m->aero(m->aero_user, 0.0, m->mach, Q) != 0 || !flt_cfinite_all(Q, n * n)) {
+        {
+            /* Q(h) in Q, Q(2h) - Q(h) in K, Q(4h) in F4 */
+            flutter_complex *f1 = Q, *f2 = K;
+            if ((st = flt_modal_Q(m, FLTI_K_EXTRAP, f1)) != FLUTTER_OK) return st;
+            if ((st = flt_modal_Q(m, 2.0 * FLTI_K_EXTRAP, f2)) != FLUTTER_OK) return st;
+            for (i = 0; i < n * n; ++i) f2[i] = flt_sub(f2[i], f1[i]);   /* f2 - f1 */
+            {
+                flutter_complex F4[FLTI_NMAX * FLTI_NMAX];
+                if ((st = flt_modal_Q(m, 4.0 * FLTI_K_EXTRAP, F4)) != FLUTTER_OK) return st;
+                for (i = 0; i < n * n; ++i) {
+                    flutter_complex f2v = flt_add(f2[i], f1[i]);
+                    Q[i] = flt_extrap0(f1[i], f2v, F4[i]);
+                }
+            }
+        }
+    }
+    for (i = 0; i < n * n; ++i) {
+        Q[i] = flt_c(Q[i].re, 0.0);
+        K[i] = flt_c(m->stiffness[i], 0.0);
+    }
+    if (!flt_lu(n, K, piv)) return FLUTTER_EINVAL;
+    flt_lu_solve_matrix(n, K, piv, Q);
+    if ((st = flt_eig(n, Q, nu)) != FLUTTER_OK) return st;
+    for (i = 0; i < n; ++i)
+        if (nu[i].re > best && FLUTTER_FABS(nu[i].im) <= 1e-8 * nu[i].re) best = nu[i].re;
+    if (best > 0.0) *U = FLUTTER_SQRT(2.0 / (best * m->rho));
+    return FLUTTER_OK;
+}
+
+FLUTTER_DEF int flutter_modal_divergence(const flutter_modal *m, const flutter_options *o, flutter_modal_point *out)
+{
+    flt_opts r;
+    flt_modal c;
+    double U;
+    int st;
+    if (!out) return FLUTTER_EINVAL;
+    if ((st = flt_modal_setup(m, o, FLTI_LU_M, &r, &c)) != FLUTTER_OK) return st;
+    if (!m->aero && m->table_k[0] != 0.0) return FLUTTER_ERANGE;
+    if ((st = flt_modal_div(&c, 1, &U)) != FLUTTER_OK) return st;
+    if (!(U < HUGE_VAL)) return FLUTTER_NO_FLUTTER;
+    out->speed = U;
+    out->omega = 0.0;
+    out->k = 0.0;
+    out->mode = 0;
+    out->onset = 1;
+    out->divergence = 1;
+    return FLUTTER_OK;
+}
+
+static int flt_modal_pk_solve(const flutter_modal *m, const flutter_options *o, flt_sink *w, int want_all,
+                              flt_modal_models *x, double *lost)
+{
+    flutter_complex vc[FLTI_NMAX * FLTI_NMAX], vt[FLTI_NMAX * FLTI_NMAX];
+    int st = flt_modal_pk_setup(m, o, x);
+    if (st != FLUTTER_OK) return st;
+    return flt_pk_sweep(&x->pm, &x->r, w, want_all, vc, vt, lost);
+}
+
+FLUTTER_DEF int flutter_modal_pk_method(const flutter_modal *m, const flutter_options *o,
+                                        flutter_modal_point *out)
+{
+    flt_modal_models x;
+    flt_sink w;
+    flt_cross best;
+    double lost, ud;
+    int st;
+    if (!out) return FLUTTER_EINVAL;
+    flt_sink_init(&w);
+    if ((st = flt_modal_pk_solve(m, o, &w, 0, &x, &lost)) != FLUTTER_OK) return st;
+    if ((st = flt_modal_div(&x.c, 0, &ud)) != FLUTTER_OK) return st;
+    st = flt_pk_first(&w, lost, ud, x.r.v_min * x.pm.uref, x.r.v_max * x.pm.uref, &best);
+    if (st != FLUTTER_OK) return st;
+    flt_modal_point_from(&best, out);
+    return FLUTTER_OK;
+}
+
+FLUTTER_DEF int flutter_modal_pk_crossings(const flutter_modal *m, const flutter_options *o,
+                                           flutter_modal_point *out, int capacity, int *count)
+{
+    flt_modal_models x;
+    flt_sink w;
+    double lost;
+    int st;
+    if (!count || capacity < 0 || (!out && capacity > 0)) return FLUTTER_EINVAL;
+    flt_sink_init(&w);
+    w.mpts = out;
+    w.cap = capacity;
+    if ((st = flt_modal_pk_solve(m, o, &w, 1, &x, &lost)) != FLUTTER_OK) return st;
+    st = flt_crossings_status(&w, capacity, out != 0, count);
+    return st == FLUTTER_OK && lost < HUGE_VAL ? FLUTTER_ENOCONV : st;
+}
 /* ------------------------------------------------------------------------ */
 /* Flight conditions: atmosphere, dimensional sections, the match point     */
 /* ------------------------------------------------------------------------ */
@@ -2760,971 +4289,6 @@ FLUTTER_DEF int flutter_altitude_for_mach(const flutter_wing *w, double mach, co
     return flt_altitude_for(w, 1, mach, o, out);
 }
 
-/* ------------------------------------------------------------------------ */
-/* Complex dense linear algebra, n <= FLUTTER_MAX_MODES, on the stack       */
-/* ------------------------------------------------------------------------ */
-
-#define FLTI_NMAX FLUTTER_MAX_MODES
-
-static double flt_abs1(flutter_complex z) { return FLUTTER_FABS(z.re) + FLUTTER_FABS(z.im); }
-static flutter_complex flt_conj(flutter_complex z) { return flt_c(z.re, -z.im); }
-
-/* LU factorisation with partial pivoting, in place. 0 if exactly singular. */
-static int flt_lu(int n, flutter_complex *A, int *piv)
-{
-    int i, j, k;
-    for (k = 0; k < n; ++k) {
-        int p = k;
-        double best = flt_abs1(A[k * n + k]);
-        for (i = k + 1; i < n; ++i)
-            if (flt_abs1(A[i * n + k]) > best) { best = flt_abs1(A[i * n + k]); p = i; }
-        piv[k] = p;
-        if (best == 0.0) return 0;
-        if (p != k)
-            for (j = 0; j < n; ++j) {
-                flutter_complex t = A[k * n + j];
-                A[k * n + j] = A[p * n + j];
-                A[p * n + j] = t;
-            }
-        for (i = k + 1; i < n; ++i) {
-            flutter_complex l = flt_div(A[i * n + k], A[k * n + k]);
-            A[i * n + k] = l;
-            for (j = k + 1; j < n; ++j) A[i * n + j] = flt_sub(A[i * n + j], flt_mul(l, A[k * n + j]));
-        }
-    }
-    return 1;
-}
-
-static void flt_lu_solve(int n, const flutter_complex *LU, const int *piv, flutter_complex *x)
-{
-    int i, j;
-    for (i = 0; i < n; ++i)
-        if (piv[i] != i) {
-            flutter_complex t = x[i];
-            x[i] = x[piv[i]];
-            x[piv[i]] = t;
-        }
-    for (i = 1; i < n; ++i)
-        for (j = 0; j < i; ++j) x[i] = flt_sub(x[i], flt_mul(LU[i * n + j], x[j]));
-    for (i = n - 1; i >= 0; --i) {
-        for (j = i + 1; j < n; ++j) x[i] = flt_sub(x[i], flt_mul(LU[i * n + j], x[j]));
-        x[i] = flt_div(x[i], LU[i * n + i]);
-    }
-}
-
-/* X = LU^{-1} B, column by column, in place in B. */
-static void flt_lu_solve_matrix(int n, const flutter_complex *LU, const int *piv, flutter_complex *B)
-{
-    flutter_complex col[FLTI_NMAX];
-    int i, j;
-    for (j = 0; j < n; ++j) {
-        for (i = 0; i < n; ++i) col[i] = B[i * n + j];
-        flt_lu_solve(n, LU, piv, col);
-        for (i = 0; i < n; ++i) B[i * n + j] = col[i];
-    }
-}
-
-/* Cholesky test: 1 if the real n x n matrix is symmetric positive definite. */
-static int flt_spd(int n, const double *A)
-{
-    double L[FLTI_NMAX * FLTI_NMAX], scale = 0.0;
-    int i, j, k;
-    for (i = 0; i < n * n; ++i) {
-        if (!flt_finite(A[i])) return 0;
-        if (FLUTTER_FABS(A[i]) > scale) scale = FLUTTER_FABS(A[i]);
-    }
-    for (i = 0; i < n; ++i)
-        for (j = 0; j < i; ++j)
-            if (FLUTTER_FABS(A[i * n + j] - A[j * n + i]) > 1e-12 * scale) return 0;
-    for (j = 0; j < n; ++j) {
-        double d = A[j * n + j];
-        for (k = 0; k < j; ++k) d -= L[j * n + k] * L[j * n + k];
-        if (!(d > 1e-14 * scale)) return 0;
-        L[j * n + j] = FLUTTER_SQRT(d);
-        for (i = j + 1; i < n; ++i) {
-            double t = A[i * n + j];
-            for (k = 0; k < j; ++k) t -= L[i * n + k] * L[j * n + k];
-            L[i * n + j] = t / L[j * n + j];
-        }
-    }
-    return 1;
-}
-
-/* Balancing (Parlett and Reinsch 1969, as EISPACK's cbal), a similarity
-   that leaves the eigenvalues alone. First permutations: a row (column)
-   whose off-diagonal entries in the active block are all zero isolates its
-   diagonal entry as an eigenvalue, and is moved to the bottom (top), until
-   none is left; a permuted triangular matrix comes out triangular. Then on
-   the remaining block D^-1 A D, D diagonal powers of 2 (exact in binary
-   floating point), until each row and column have comparable norms. QR's
-   backward error is eps times the norm, so a badly scaled A (entries 1e138
-   beside 1e-160) has its eigenvalues found to the balanced norm, not the
-   raw one. At most 64 scaling sweeps; D kept within 2^+-500 a step. */
-static void flt_swap_rc(int n, flutter_complex *A, int i, int j)
-{
-    int k;
-    if (i == j) return;
-    for (k = 0; k < n; ++k) {
-        flutter_complex t = A[i * n + k];
-        A[i * n + k] = A[j * n + k];
-        A[j * n + k] = t;
-    }
-    for (k = 0; k < n; ++k) {
-        flutter_complex t = A[k * n + i];
-        A[k * n + i] = A[k * n + j];
-        A[k * n + j] = t;
-    }
-}
-
-static void flt_balance(int n, flutter_complex *A)
-{
-    int i, j, sweep, done = 0, lo = 0, hi = n - 1, found = 1;
-    while (found && hi > 0) {   /* rows with nothing off the diagonal: down */
-        found = 0;
-        for (j = hi; j >= 0 && !found; --j) {
-            for (i = 0; i <= hi; ++i)
-                if (i != j && (A[j * n + i].re != 0.0 || A[j * n + i].im != 0.0)) break;
-            if (i > hi) {
-                flt_swap_rc(n, A, j, hi);
-                --hi;
-                found = 1;
-            }
-        }
-    }
-    found = 1;
-    while (found && lo < hi) {  /* columns with nothing off the diagonal: left */
-        found = 0;
-        for (j = lo; j <= hi && !found; ++j) {
-            for (i = lo; i <= hi; ++i)
-                if (i != j && (A[i * n + j].re != 0.0 || A[i * n + j].im != 0.0)) break;
-            if (i > hi) {
-                flt_swap_rc(n, A, j, lo);
-                ++lo;
-                found = 1;
-            }
-        }
-    }
-    for (sweep = 0; sweep < 64 && !done; ++sweep) {
-        done = 1;
-        for (i = lo; i <= hi; ++i) {
-            double c = 0.0, r = 0.0, f = 1.0, g, t;
-            for (j = lo; j <= hi; ++j) {
-                if (j == i) continue;
-                c += flt_abs1(A[j * n + i]);
-                r += flt_abs1(A[i * n + j]);
-            }
-            if (c == 0.0 || r == 0.0) continue;
-            t = c + r;
-            g = r / 2.0;
-            while (c < g && f < 1e150) { f *= 2.0; c *= 4.0; }
-            g = r * 2.0;
-            while (c >= g && f > 1e-150) { f /= 2.0; c /= 4.0; }
-            if ((c + r) / f < 0.95 * t) {
-                done = 0;
-                for (j = 0; j < n; ++j) {
-                    A[i * n + j] = flt_scale(A[i * n + j], 1.0 / f);
-                    A[j * n + i] = flt_scale(A[j * n + i], f);
-                }
-            }
-        }
-    }
-}
-
-/* Eigenvalues of a general complex matrix: balancing, Householder reduction
-   to upper Hessenberg form, then single-shift QR with Wilkinson shifts,
-   deflation on negligible subdiagonals, and an exceptional shift after 10
-   and 20 sweeps without one. At most 30 n sweeps in all. */
-static int flt_eig(int n, flutter_complex *H, flutter_complex *lambda)
-{
-    int i, j, k, hi, it = 0, total = 0;
-    double norm = 0.0;
-    FLUTTER_ASSERT(n >= 1 && n <= FLTI_NMAX);
-    for (i = 0; i < n * n; ++i)
-        if (!flt_cfinite(H[i])) return FLUTTER_EINVAL;
-    flt_balance(n, H);
-    for (i = 0; i < n * n; ++i)
-        if (flt_abs1(H[i]) > norm) norm = flt_abs1(H[i]);
-    for (k = 0; k + 2 < n; ++k) {
-        flutter_complex v[FLTI_NMAX], alpha;
-        double xn = 0.0, vn = 0.0, x0, sc = 0.0;
-        int len = n - k - 1;
-        /* the reflector depends only on the column's direction: scaled by
-           its largest entry, its norm can neither underflow (entries near
-           1e-160 have subnormal squares) nor overflow */
-        for (i = 0; i < len; ++i) {
-            double m = flt_abs1(H[(k + 1 + i) * n + k]);
-            if (m > sc) sc = m;
-        }
-        if (sc == 0.0) continue;
-        for (i = 0; i < len; ++i) {
-            v[i] = flt_c(H[(k + 1 + i) * n + k].re / sc, H[(k + 1 + i) * n + k].im / sc);
-            xn += v[i].re * v[i].re + v[i].im * v[i].im;
-        }
-        xn = FLUTTER_SQRT(xn);
-        x0 = flt_abs(v[0]);
-        alpha = x0 == 0.0 ? flt_c(-xn, 0.0) : flt_scale(v[0], -xn / x0);
-        v[0] = flt_sub(v[0], alpha);
-        for (i = 0; i < len; ++i) vn += v[i].re * v[i].re + v[i].im * v[i].im;
-        if (vn == 0.0) continue;
-        vn = 1.0 / FLUTTER_SQRT(vn);
-        for (i = 0; i < len; ++i) v[i] = flt_scale(v[i], vn);
-        /* H = (I - 2 v v^H) H (I - 2 v v^H) on rows and columns k+1.. */
-        for (j = 0; j < n; ++j) {
-            flutter_complex t = flt_c(0.0, 0.0);
-            for (i = 0; i < len; ++i) t = flt_add(t, flt_mul(flt_conj(v[i]), H[(k + 1 + i) * n + j]));
-            t = flt_scale(t, 2.0);
-            for (i = 0; i < len; ++i) H[(k + 1 + i) * n + j] = flt_sub(H[(k + 1 + i) * n + j], flt_mul(v[i], t));
-        }
-        for (j = 0; j < n; ++j) {
-            flutter_complex t = flt_c(0.0, 0.0);
-            for (i = 0; i < len; ++i) t = flt_add(t, flt_mul(H[j * n + k + 1 + i], v[i]));
-            t = flt_scale(t, 2.0);
-            for (i = 0; i < len; ++i)
-                H[j * n + k + 1 + i] = flt_sub(H[j * n + k + 1 + i], flt_mul(t, flt_conj(v[i])));
-        }
-        for (i = 2; i <= len; ++i) H[(k + i) * n + k] = flt_c(0.0, 0.0);
-    }
-    hi = n - 1;
-    while (hi >= 0) {
-        int l;
-        flutter_complex mu, cs[FLTI_NMAX];
-        double cc[FLTI_NMAX];
-        if (hi == 0) { lambda[0] = H[0]; break; }
-        for (l = hi; l > 0; --l) {
-            double s = flt_abs1(H[l * n + l]) + flt_abs1(H[(l - 1) * n + l - 1]);
-            if (s == 0.0) s = norm;
-            if (flt_abs1(H[l * n + l - 1]) <= DBL_EPSILON * s) { H[l * n + l - 1] = flt_c(0.0, 0.0); break; }
-        }
-        if (l == hi) { lambda[hi] = H[hi * n + hi]; --hi; it = 0; continue; }
-        if (++total > 30 * n) return FLUTTER_ENOCONV;
-        ++it;
-        if (it == 10 || it == 20) {
-            mu = flt_add(H[hi * n + hi], flt_c(0.75 * flt_abs1(H[hi * n + hi - 1]), 0.0));
-        } else {
-            /* Wilkinson: the eigenvalue of the trailing 2 x 2 nearer its corner */
-            flutter_complex a = H[(hi - 1) * n + hi - 1], b = H[(hi - 1) * n + hi];
-            flutter_complex c = H[hi * n + hi - 1], d = H[hi * n + hi];
-            flutter_complex h = flt_scale(flt_sub(a, d), 0.5);
-            flutter_complex disc = flt_sqrt(flt_add(flt_mul(h, h), flt_mul(b, c)));
-            flutter_complex m1 = flt_add(flt_scale(flt_add(a, d), 0.5), disc);
-            flutter_complex m2 = flt_sub(flt_scale(flt_add(a, d), 0.5), disc);
-            mu = flt_abs1(flt_sub(m1, d)) <= flt_abs1(flt_sub(m2, d)) ? m1 : m2;
-        }
-        for (i = l; i <= hi; ++i) H[i * n + i] = flt_sub(H[i * n + i], mu);
-        for (k = l; k < hi; ++k) {
-            flutter_complex x = H[k * n + k], y = H[(k + 1) * n + k], s;
-            /* |(x, y)| by the scaled modulus, so that tiny entries keep the
-               rotation unitary */
-            double ax = flt_abs(x), r = flt_abs(flt_c(ax, flt_abs(y))), c;
-            if (r == 0.0) { c = 1.0; s = flt_c(0.0, 0.0); }
-            else if (ax == 0.0) { c = 0.0; s = flt_c(y.re / r, -y.im / r); }
-            else {
-                /* divisions, not reciprocals: 1/r overflows for subnormal r */
-                flutter_complex ph = flt_c(x.re / ax, x.im / ax), yr = flt_c(y.re / r, -y.im / r);
-                c = ax / r;
-                s = flt_mul(ph, yr);
-            }
-            cc[k] = c;
-            cs[k] = s;
-            for (j = k; j <= hi; ++j) {
-                flutter_complex u = H[k * n + j], w = H[(k + 1) * n + j];
-                H[k * n + j] = flt_add(flt_scale(u, c), flt_mul(s, w));
-                H[(k + 1) * n + j] = flt_sub(flt_scale(w, c), flt_mul(flt_conj(s), u));
-            }
-        }
-        for (k = l; k < hi; ++k) {
-            int top = k + 2 < hi ? k + 2 : hi;
-            for (i = l; i <= top; ++i) {
-                flutter_complex u = H[i * n + k], w = H[i * n + k + 1];
-                H[i * n + k] = flt_add(flt_scale(u, cc[k]), flt_mul(w, flt_conj(cs[k])));
-                H[i * n + k + 1] = flt_sub(flt_scale(w, cc[k]), flt_mul(u, cs[k]));
-            }
-        }
-        for (i = l; i <= hi; ++i) H[i * n + i] = flt_add(H[i * n + i], mu);
-    }
-    for (i = 0; i < n; ++i)
-        if (!flt_cfinite(lambda[i])) return FLUTTER_ENOCONV;
-    return FLUTTER_OK;
-}
-
-FLUTTER_DEF int flutter_eigenvalues(int n, const flutter_complex *A, flutter_complex *lambda)
-{
-    flutter_complex H[FLTI_NMAX * FLTI_NMAX];
-    int i;
-    if (!A || !lambda || n < 1 || n > FLTI_NMAX) return FLUTTER_EINVAL;
-    for (i = 0; i < n * n; ++i) H[i] = A[i];
-    return flt_eig(n, H, lambda);
-}
-
-/* An eigenvector of A for the eigenvalue lambda by two steps of inverse
-   iteration; zero pivots of the nearly singular A - lambda I are nudged. */
-static void flt_eigvec(int n, const flutter_complex *A, flutter_complex lambda, flutter_complex *v)
-{
-    flutter_complex B[FLTI_NMAX * FLTI_NMAX];
-    int piv[FLTI_NMAX], i, j, k, step;
-    double norm = 0.0;
-    for (i = 0; i < n * n; ++i) {
-        B[i] = A[i];
-        if (flt_abs1(A[i]) > norm) norm = flt_abs1(A[i]);
-    }
-    if (norm == 0.0) norm = 1.0;
-    for (i = 0; i < n; ++i) B[i * n + i] = flt_sub(B[i * n + i], lambda);
-    /* LU with pivoting; a zero pivot becomes eps * norm */
-    for (k = 0; k < n; ++k) {
-        int p = k;
-        double best = flt_abs1(B[k * n + k]);
-        for (i = k + 1; i < n; ++i)
-            if (flt_abs1(B[i * n + k]) > best) { best = flt_abs1(B[i * n + k]); p = i; }
-        piv[k] = p;
-        if (p != k)
-            for (j = 0; j < n; ++j) {
-                flutter_complex t = B[k * n + j];
-                B[k * n + j] = B[p * n + j];
-                B[p * n + j] = t;
-            }
-        if (flt_abs1(B[k * n + k]) < DBL_EPSILON * norm) B[k * n + k] = flt_c(DBL_EPSILON * norm, 0.0);
-        for (i = k + 1; i < n; ++i) {
-            flutter_complex l = flt_div(B[i * n + k], B[k * n + k]);
-            B[i * n + k] = l;
-            for (j = k + 1; j < n; ++j) B[i * n + j] = flt_sub(B[i * n + j], flt_mul(l, B[k * n + j]));
-        }
-    }
-    for (i = 0; i < n; ++i) v[i] = flt_c(1.0, 0.1 * (double)i);
-    for (step = 0; step < 2; ++step) {
-        double s = 0.0;
-        flt_lu_solve(n, B, piv, v);
-        for (i = 0; i < n; ++i) s += v[i].re * v[i].re + v[i].im * v[i].im;
-        s = s > 0.0 && flt_finite(s) ? 1.0 / FLUTTER_SQRT(s) : 1.0;
-        for (i = 0; i < n; ++i) v[i] = flt_scale(v[i], s);
-    }
-}
-
-/* Modal assurance criterion |u^H v|^2 / (|u|^2 |v|^2). */
-static double flt_mac(int n, const flutter_complex *u, const flutter_complex *v)
-{
-    flutter_complex d = flt_c(0.0, 0.0);
-    double uu = 0.0, vv = 0.0;
-    int i;
-    for (i = 0; i < n; ++i) {
-        d = flt_add(d, flt_mul(flt_conj(u[i]), v[i]));
-        uu += u[i].re * u[i].re + u[i].im * u[i].im;
-        vv += v[i].re * v[i].re + v[i].im * v[i].im;
-    }
-    return uu > 0.0 && vv > 0.0 ? (d.re * d.re + d.im * d.im) / (uu * vv) : 0.0;
-}
-
-/* ------------------------------------------------------------------------ */
-/* Modal systems: checks, Q(k) by callback or table                         */
-/* ------------------------------------------------------------------------ */
-
-typedef struct flt_modal {
-    const flutter_modal *m;
-    int n;
-    flutter_complex Kc[FLTI_NMAX * FLTI_NMAX];    /* diag(1 + i g) K */
-    flutter_complex KcLU[FLTI_NMAX * FLTI_NMAX];  /* its LU */
-    flutter_complex MLU[FLTI_NMAX * FLTI_NMAX];   /* LU of M */
-    int Kpiv[FLTI_NMAX], Mpiv[FLTI_NMAX];
-    double wn[FLTI_NMAX];                        /* wind-off natural frequencies, rising */
-} flt_modal;
-
-static int flt_modal_check(const flutter_modal *m, const flt_opts *r, flt_modal *c)
-{
-    int n, i, j, st;
-    flutter_complex A[FLTI_NMAX * FLTI_NMAX], lam[FLTI_NMAX];
-    if (!m || m->n < 1 || m->n > FLTI_NMAX || !m->mass || !m->stiffness) return FLUTTER_EINVAL;
-    n = m->n;
-    if (!flt_finite(m->b) || !(m->b > 0.0) || !flt_finite(m->rho) || !(m->rho > 0.0) || !flt_finite(m->mach)
-        || !(m->mach >= 0.0))
-        return FLUTTER_EINVAL;
-    if (!flt_spd(n, m->mass) || !flt_spd(n, m->stiffness)) return FLUTTER_EINVAL;
-    if (m->g)
-        for (i = 0; i < n; ++i)
-            if (!flt_finite(m->g[i])) return FLUTTER_EINVAL;
-    if (!m->aero) {
-        if (m->table_count < 2 || m->table_count > FLUTTER_MAX_TABLE || !m->table_k || !m->table_Q) return FLUTTER_EINVAL;
-        if (m->table_interp != FLUTTER_INTERP_LINEAR && m->table_interp != FLUTTER_INTERP_SPLINE) return FLUTTER_EINVAL;
-        for (i = 0; i < m->table_count; ++i) {
-            /* k beyond 1e6 (the solvers search k <= 1e3) would put the
-               spline's 1/h^2 out of the double range */
-            if (!(m->table_k[i] >= 0.0) || !(m->table_k[i] <= 1e6)) return FLUTTER_EINVAL;
-            if (i > 0 && !(m->table_k[i] > m->table_k[i - 1] * (1.0 + 1e-12) + 1e-300)) return FLUTTER_EINVAL;
-            for (j = 0; j < n * n; ++j)
-                if (!flt_cfinite(m->table_Q[i * n * n + j])) return FLUTTER_EINVAL;
-        }
-    }
-    c->m = m;
-    c->n = n;
-    for (i = 0; i < n; ++i) {
-        double gi = (m->g ? m->g[i] : 0.0) + r->g;
-        for (j = 0; j < n; ++j) {
-            double kij = m->stiffness[i * n + j];
-            c->Kc[i * n + j] = flt_c(kij, gi * kij);
-            c->MLU[i * n + j] = flt_c(m->mass[i * n + j], 0.0);
-        }
-    }
-    for (i = 0; i < n * n; ++i) c->KcLU[i] = c->Kc[i];
-    if (!flt_lu(n, c->KcLU, c->Kpiv) || !flt_lu(n, c->MLU, c->Mpiv)) return FLUTTER_EINVAL;
-    /* natural frequencies: eigenvalues of M^{-1} K */
-    for (i = 0; i < n * n; ++i) A[i] = flt_c(m->stiffness[i], 0.0);
-    flt_lu_solve_matrix(n, c->MLU, c->Mpiv, A);
-    if ((st = flt_eig(n, A, lam)) != FLUTTER_OK) return st;
-    for (i = 0; i < n; ++i) c->wn[i] = FLUTTER_SQRT(lam[i].re > 0.0 ? lam[i].re : 0.0);
-    for (i = 1; i < n; ++i) {
-        double t = c->wn[i];
-        for (j = i; j > 0 && c->wn[j - 1] > t; --j) c->wn[j] = c->wn[j - 1];
-        c->wn[j] = t;
-    }
-    if (!(c->wn[0] > 0.0)) return FLUTTER_EINVAL;
-    return FLUTTER_OK;
-}
-
-/* Interpolation weights on the table's knots at k: linear, or the natural
-   cubic spline written as the linear map from knot values to s(k). */
-static int flt_table_weights(const flutter_modal *m, double k, double *w)
-{
-    const double *x = m->table_k;
-    int T = m->table_count, i, j, lo = 0;
-    double span = x[T - 1] - x[0], h, t;
-    if (!(k >= x[0] - 1e-12 * span) || !(k <= x[T - 1] + 1e-12 * span)) return FLUTTER_ERANGE;
-    while (lo < T - 2 && k > x[lo + 1]) ++lo;
-    h = x[lo + 1] - x[lo];
-    t = (k - x[lo]) / h;
-    if (t < 0.0) t = 0.0;
-    if (t > 1.0) t = 1.0;
-    for (j = 0; j < T; ++j) w[j] = 0.0;
-    w[lo] = 1.0 - t;
-    w[lo + 1] = t;
-    if (m->table_interp == FLUTTER_INTERP_SPLINE && T > 2) {
-        /* s = (1-t) y_lo + t y_lo+1 + C M_lo + D M_lo+1 with the second
-           derivatives M = T^{-1} R y (M_0 = M_T-1 = 0); so the M-part adds
-           R^T z, T z = (C e_lo + D e_lo+1) on the interior knots. */
-        double diag[FLUTTER_MAX_TABLE], off[FLUTTER_MAX_TABLE], z[FLUTTER_MAX_TABLE], cp[FLUTTER_MAX_TABLE];
-        double C = h * h / 6.0 * ((1.0 - t) * (1.0 - t) * (1.0 - t) - (1.0 - t)), D = h * h / 6.0 * (t * t * t - t);
-        int ni = T - 2;
-        for (i = 0; i < ni; ++i) {
-            double h0 = x[i + 1] - x[i], h1 = x[i + 2] - x[i + 1];
-            diag[i] = 2.0 * (h0 + h1);
-            off[i] = h1;                 /* T[i][i+1] = T[i+1][i] */
-            z[i] = 0.0;
-        }
-        if (lo >= 1 && lo <= T - 2) z[lo - 1] += C;
-        if (lo + 1 >= 1 && lo + 1 <= T - 2) z[lo] += D;
-        /* Thomas algorithm on the symmetric tridiagonal system */
-        cp[0] = off[0] / diag[0];
-        z[0] = z[0] / diag[0];
-        for (i = 1; i < ni; ++i) {
-            double den = diag[i] - off[i - 1] * cp[i - 1];
-            cp[i] = off[i] / den;
-            z[i] = (z[i] - off[i - 1] * z[i - 1]) / den;
-        }
-        for (i = ni - 2; i >= 0; --i) z[i] -= cp[i] * z[i + 1];
-        /* R row j (interior knot j+1): 6/h_j at j, -6/h_j - 6/h_j+1 at j+1, 6/h_j+1 at j+2 */
-        for (i = 0; i < ni; ++i) {
-            double h0 = x[i + 1] - x[i], h1 = x[i + 2] - x[i + 1];
-            w[i] += 6.0 / h0 * z[i];
-            w[i + 1] -= (6.0 / h0 + 6.0 / h1) * z[i];
-            w[i + 2] += 6.0 / h1 * z[i];
-        }
-    }
-    return FLUTTER_OK;
-}
-
-static int flt_modal_Q(const flutter_modal *m, double k, flutter_complex *Q)
-{
-    int n = m->n, i, j, st;
-    if (!(k >= 0.0) || !flt_finite(k)) return FLUTTER_ENOCONV;
-    FLUTTER_AERO_HOOK(k);
-    if (m->aero) {
-        return m->aero(m->aero_user, k, m->mach, Q) != 0 || !flt_cfinite_all(Q, n * n) ? FLUTTER_ECALLBACK
-                                                                                      : FLUTTER_OK;
-    } else {
-        double w[FLUTTER_MAX_TABLE];
-        if ((st = flt_table_weights(m, k, w)) != FLUTTER_OK) return st;
-        for (i = 0; i < n * n; ++i) Q[i] = flt_c(0.0, 0.0);
-        for (j = 0; j < m->table_count; ++j) {
-            if (w[j] == 0.0) continue;
-            for (i = 0; i < n * n; ++i) Q[i] = flt_add(Q[i], flt_scale(m->table_Q[j * n * n + i], w[j]));
-        }
-        if (!flt_cfinite_all(Q, n * n)) return FLUTTER_EINVAL;   /* entries near DBL_MAX */
-    }
-    return FLUTTER_OK;
-}
-
-FLUTTER_DEF int flutter_modal_aero(const flutter_modal *m, double k, flutter_complex *Q)
-{
-    flt_opts r;
-    flt_modal c;
-    int st;
-    if (!Q || !flt_finite(k) || !(k >= 0.0)) return FLUTTER_EINVAL;
-    if ((st = flt_resolve_options(0, &r)) != FLUTTER_OK) return st;
-    if ((st = flt_modal_check(m, &r, &c)) != FLUTTER_OK) return st;
-    return flt_modal_Q(m, k, Q);
-}
-
-/* ------------------------------------------------------------------------ */
-/* Modal K-method: [M + rho b^2/(2 k^2) Q(k)] eta = lambda Kc eta,           */
-/* lambda = (1 + i g)/w^2                                                    */
-/* ------------------------------------------------------------------------ */
-
-static int flt_modal_k_eig(const flt_modal *c, double k, flutter_complex *lam)
-{
-    flutter_complex A[FLTI_NMAX * FLTI_NMAX];
-    const flutter_modal *m = c->m;
-    double f = m->rho * m->b * m->b / (2.0 * k * k);
-    int n = c->n, i, st;
-    if ((st = flt_modal_Q(m, k, A)) != FLUTTER_OK) return st;
-    for (i = 0; i < n * n; ++i) A[i] = flt_add(flt_c(m->mass[i], 0.0), flt_scale(A[i], f));
-    flt_lu_solve_matrix(n, c->KcLU, c->Kpiv, A);
-    return flt_eig(n, A, lam);
-}
-
-/* Orders new[] to follow prev[] (or the prediction): the closest pair first. */
-static void flt_match_roots(int n, const flutter_complex *pred, flutter_complex *z)
-{
-    flutter_complex out[FLTI_NMAX];
-    int used_p[FLTI_NMAX], used_z[FLTI_NMAX], step, i, j;
-    FLUTTER_ASSERT(n >= 1 && n <= FLTI_NMAX);
-    for (i = 0; i < n; ++i) used_p[i] = used_z[i] = 0;
-    for (step = 0; step < n; ++step) {
-        int bi = 0, bj = 0;
-        double best = HUGE_VAL;
-        for (i = 0; i < n; ++i) {
-            if (used_p[i]) continue;
-            for (j = 0; j < n; ++j) {
-                double d;
-                if (used_z[j]) continue;
-                d = flt_abs(flt_sub(pred[i], z[j]));
-                if (!(d >= best)) { best = d; bi = i; bj = j; }
-            }
-        }
-        used_p[bi] = used_z[bj] = 1;
-        out[bi] = z[bj];
-    }
-    for (i = 0; i < n; ++i) z[i] = out[i];
-}
-
-typedef struct flt_modal_bracket {
-    const flt_modal *c;
-    double k0, k1;
-    flutter_complex l0, l1, l;
-} flt_modal_bracket;
-
-static int flt_modal_bracket_root(flt_modal_bracket *b, double k)
-{
-    flutter_complex lam[FLTI_NMAX], ref;
-    double t = (k - b->k0) / (b->k1 - b->k0), best = HUGE_VAL;
-    int i, st = flt_modal_k_eig(b->c, k, lam);
-    if (st != FLUTTER_OK) return st;
-    ref = flt_add(b->l0, flt_scale(flt_sub(b->l1, b->l0), t));
-    for (i = 0; i < b->c->n; ++i) {
-        double d = flt_abs(flt_sub(lam[i], ref));
-        if (d < best) { best = d; b->l = lam[i]; }
-    }
-    return FLUTTER_OK;
-}
-
-static int flt_modal_bracket_g(void *user, double k, double *fx)
-{
-    flt_modal_bracket *b = (flt_modal_bracket *)user;
-    int st = flt_modal_bracket_root(b, k);
-    if (st != FLUTTER_OK) return st;
-    if (!flt_x_valid(b->l)) return FLUTTER_ENOCONV;
-    *fx = b->l.im / b->l.re;
-    return FLUTTER_OK;
-}
-
-typedef struct flt_modal_out {
-    flutter_modal_vg_point *rows;
-    flutter_modal_point *pts;
-    int cap, count, want_crossings, have_best;
-    int unstable_start;   /* a mode is unstable at the low-speed end */
-    flutter_modal_point best;
-} flt_modal_out;
-
-static void flt_modal_record(flt_modal_out *w, const flutter_modal_point *p)
-{
-    int i;
-    if (p->onset && (!w->have_best || p->speed < w->best.speed)) {
-        w->best = *p;
-        w->have_best = 1;
-    }
-    if (w->pts && w->cap > 0) {
-        int n = w->count < w->cap ? w->count : w->cap;
-        if (n == w->cap && !(p->speed < w->pts[n - 1].speed)) { w->count++; return; }
-        if (n == w->cap) --n;
-        for (i = n; i > 0 && w->pts[i - 1].speed > p->speed; --i) w->pts[i] = w->pts[i - 1];
-        w->pts[i] = *p;
-    }
-    w->count++;
-}
-
-static void flt_modal_out_init(flt_modal_out *w)
-{
-    w->rows = 0;
-    w->pts = 0;
-    w->cap = w->count = w->want_crossings = w->have_best = w->unstable_start = 0;
-    w->best.speed = w->best.omega = w->best.k = 0.0;
-    w->best.mode = w->best.onset = w->best.divergence = 0;
-}
-
-static int flt_modal_k_sweep(const flt_modal *c, const flt_opts *r, flt_modal_out *w)
-{
-    flutter_complex prev[FLTI_NMAX], prev2[FLTI_NMAX], cur[FLTI_NMAX], pred[FLTI_NMAX];
-    double kprev = 0.0;
-    int n = c->n, j, i, b, st;
-    for (j = 0; j <= r->k_points; ++j) {
-        double k = flt_sweep_k(r, j);
-        if ((st = flt_modal_k_eig(c, k, cur)) != FLUTTER_OK) return st;
-        if (j == 0) {
-            /* mode order: lowest frequency (largest Re lambda) first */
-            for (i = 1; i < n; ++i) {
-                flutter_complex t = cur[i];
-                for (b = i; b > 0 && cur[b - 1].re < t.re; --b) cur[b] = cur[b - 1];
-                cur[b] = t;
-            }
-            for (i = 0; i < n; ++i)
-                if (flt_x_valid(cur[i]) && cur[i].im > 0.0) w->unstable_start = 1;
-        } else {
-            for (i = 0; i < n; ++i) pred[i] = j >= 2 ? flt_sub(flt_scale(prev[i], 2.0), prev2[i]) : prev[i];
-            flt_match_roots(n, pred, cur);
-        }
-        if (w->rows) {
-            flutter_modal_vg_point *row = &w->rows[j];
-            row->k = k;
-            for (i = 0; i < FLTI_NMAX; ++i) {
-                row->valid[i] = i < n && flt_x_valid(cur[i]);
-                if (row->valid[i]) {
-                    row->omega[i] = 1.0 / FLUTTER_SQRT(cur[i].re);
-                    row->speed[i] = c->m->b * row->omega[i] / k;
-                    row->g[i] = cur[i].im / cur[i].re;
-                } else {
-                    row->omega[i] = row->speed[i] = row->g[i] = 0.0;
-                }
-            }
-        }
-        if (j > 0 && (w->want_crossings || !w->rows)) {
-            for (i = 0; i < n; ++i) {
-                double f0, f1, kr;
-                flt_modal_bracket br;
-                flutter_modal_point p;
-                if (!flt_x_valid(prev[i]) || !flt_x_valid(cur[i])) continue;
-                f0 = prev[i].im / prev[i].re;
-                f1 = cur[i].im / cur[i].re;
-                if ((f0 < 0.0) == (f1 < 0.0)) continue;
-                br.c = c; br.k0 = kprev; br.k1 = k; br.l0 = prev[i]; br.l1 = cur[i]; br.l = cur[i];
-                st = flt_brent(flt_modal_bracket_g, &br, kprev, k, f0, f1, r->tol, r->max_iter, &kr);
-                if (st != FLUTTER_OK) return st;
-                if ((st = flt_modal_bracket_root(&br, kr)) != FLUTTER_OK) return st;
-                if (!flt_x_valid(br.l)) return FLUTTER_ENOCONV;
-                if (!flt_is_root(br.l.im / br.l.re, f0, f1)) continue;   /* a mode swap */
-                p.k = kr;
-                p.omega = 1.0 / FLUTTER_SQRT(br.l.re);
-                p.speed = c->m->b * p.omega / kr;
-                p.mode = i;
-                p.onset = f1 > f0;
-                p.divergence = 0;
-                flt_modal_record(w, &p);
-            }
-        }
-        for (i = 0; i < n; ++i) { prev2[i] = prev[i]; prev[i] = cur[i]; }
-        kprev = k;
-    }
-    return FLUTTER_OK;
-}
-
-static int flt_modal_setup(const flutter_modal *m, const flutter_options *o, flt_opts *r, flt_modal *c)
-{
-    int st = flt_resolve_options(o, r);
-    if (st != FLUTTER_OK) return st;
-    return flt_modal_check(m, r, c);
-}
-
-FLUTTER_DEF int flutter_modal_k_method(const flutter_modal *m, const flutter_options *o,
-                                       flutter_modal_point *out)
-{
-    flt_opts r;
-    flt_modal c;
-    flt_modal_out w;
-    int st;
-    if (!out) return FLUTTER_EINVAL;
-    if ((st = flt_modal_setup(m, o, &r, &c)) != FLUTTER_OK) return st;
-    flt_modal_out_init(&w);
-    if ((st = flt_modal_k_sweep(&c, &r, &w)) != FLUTTER_OK) return st;
-    if (w.unstable_start) return FLUTTER_EUNSTABLE;
-    if (!w.have_best) return FLUTTER_NO_FLUTTER;
-    *out = w.best;
-    return FLUTTER_OK;
-}
-
-FLUTTER_DEF int flutter_modal_k_crossings(const flutter_modal *m, const flutter_options *o,
-                                          flutter_modal_point *out, int capacity, int *count)
-{
-    flt_opts r;
-    flt_modal c;
-    flt_modal_out w;
-    int st;
-    if (!count || capacity < 0 || (!out && capacity > 0)) return FLUTTER_EINVAL;
-    if ((st = flt_modal_setup(m, o, &r, &c)) != FLUTTER_OK) return st;
-    flt_modal_out_init(&w);
-    w.pts = out;
-    w.cap = capacity;
-    w.want_crossings = 1;
-    if ((st = flt_modal_k_sweep(&c, &r, &w)) != FLUTTER_OK) return st;
-    return flt_crossings_status(w.count, capacity, out != 0, w.unstable_start, count);
-}
-
-FLUTTER_DEF int flutter_modal_vg_table(const flutter_modal *m, const flutter_options *o,
-                                       flutter_modal_vg_point *rows, int capacity, int *count)
-{
-    flt_opts r;
-    flt_modal c;
-    flt_modal_out w;
-    int st;
-    if (!count || capacity < 0 || (!rows && capacity > 0)) return FLUTTER_EINVAL;
-    if ((st = flt_modal_setup(m, o, &r, &c)) != FLUTTER_OK) return st;
-    *count = r.k_points + 1;
-    if (!rows) return FLUTTER_OK;
-    if (capacity < r.k_points + 1) return FLUTTER_ESIZE;
-    flt_modal_out_init(&w);
-    w.rows = rows;
-    return flt_modal_k_sweep(&c, &r, &w);
-}
-
-/* ------------------------------------------------------------------------ */
-/* Modal p-k: [s^2 M + Kc - q Q(k)] eta = 0, k = b Im(s) / U                */
-/* ------------------------------------------------------------------------ */
-
-/* The roots s (Im s >= 0) at speed U and reduced frequency k, and the
-   matrix D = M^{-1}(q Q - Kc) whose eigenvalues are s^2. */
-static int flt_modal_pk_roots(const flt_modal *c, double U, double k, flutter_complex *s, flutter_complex *D)
-{
-    const flutter_modal *m = c->m;
-    double q = 0.5 * m->rho * U * U;
-    int n = c->n, i, st;
-    if ((st = flt_modal_Q(m, k, D)) != FLUTTER_OK) return st;
-    for (i = 0; i < n * n; ++i) D[i] = flt_sub(flt_scale(D[i], q), c->Kc[i]);
-    flt_lu_solve_matrix(n, c->MLU, c->Mpiv, D);
-    {
-        flutter_complex H[FLTI_NMAX * FLTI_NMAX];
-        for (i = 0; i < n * n; ++i) H[i] = D[i];
-        if ((st = flt_eig(n, H, s)) != FLUTTER_OK) return st;
-    }
-    for (i = 0; i < n; ++i) {
-        s[i] = flt_sqrt(s[i]);
-        if (s[i].im < 0.0) s[i] = flt_scale(s[i], -1.0);
-    }
-    return FLUTTER_OK;
-}
-
-/* One mode iterated to k = b Im(s)/U: the root of the given rank by
-   frequency, or (rank < 0) the root nearest the last iterate, never one
-   within 1e-6 of *avoid (a root another mode holds) if avoid is not NULL.
-   On success *s is the root and, if vec is not NULL, its eigenvector. */
-static int flt_modal_pk_mode(const flt_modal *c, const flt_opts *r, double U, int rank, flutter_complex s0,
-                             const flutter_complex *avoid, flutter_complex *s, flutter_complex *vec,
-                             int *iterations)
-{
-    flutter_complex roots[FLTI_NMAX], D[FLTI_NMAX * FLTI_NMAX], cur = s0;
-    const flutter_modal *m = c->m;
-    double k = s0.im > 0.0 ? m->b * s0.im / U : 0.0, kprev = 0.0, hprev = 0.0;
-    int n = c->n, it, i, st, to_floor;   /* to_floor unused: k is clamped to the table or FLTI_K_FLOOR below */
-    for (it = 1; it <= r->max_iter; ++it) {
-        double kn, kq = k;
-        int pick = 0;
-        if (!m->aero && kq < m->table_k[0]) kq = m->table_k[0];   /* an aperiodic root's k = 0 */
-        if (m->aero && kq < FLTI_K_FLOOR) kq = FLTI_K_FLOOR;
-        if ((st = flt_modal_pk_roots(c, U, kq, roots, D)) != FLUTTER_OK) return st;
-        if (rank >= 0) {
-            /* rank-th smallest Im s */
-            int used[FLTI_NMAX], t;
-            for (i = 0; i < n; ++i) used[i] = 0;
-            for (t = 0; t <= rank && t < n; ++t) {
-                int bi = -1;
-                for (i = 0; i < n; ++i)
-                    if (!used[i] && (bi < 0 || roots[i].im < roots[bi].im)) bi = i;
-                used[bi] = 1;
-                pick = bi;
-            }
-        } else {
-            double best = HUGE_VAL;
-            for (i = 0; i < n; ++i) {
-                double d = flt_abs(flt_sub(roots[i], cur));
-                if (avoid && flt_abs(flt_sub(roots[i], *avoid)) <= 1e-6 * flt_abs(*avoid)) continue;
-                if (d < best) { best = d; pick = i; }
-            }
-        }
-        cur = roots[pick];
-        kn = m->b * cur.im / U;
-        if (FLUTTER_FABS(kn - k) <= r->tol * FLUTTER_FABS(kn) || kn == k) {
-            *s = cur;
-            if (vec) flt_eigvec(n, D, flt_mul(cur, cur), vec);
-            if (iterations) *iterations = it;
-            return FLUTTER_OK;
-        }
-        k = flt_pk_next_k(it, k, kn, &kprev, &hprev, &to_floor);
-    }
-    return FLUTTER_ENOCONV;
-}
-
-FLUTTER_DEF int flutter_modal_pk(const flutter_modal *m, double speed, const flutter_options *o,
-                                 flutter_mode *modes)
-{
-    flt_opts r;
-    flt_modal c;
-    int st, i, j;
-    if (!modes || !flt_finite(speed) || !(speed > 0.0)) return FLUTTER_EINVAL;
-    if ((st = flt_modal_setup(m, o, &r, &c)) != FLUTTER_OK) return st;
-    for (i = 0; i < c.n; ++i) {
-        flutter_complex s;
-        int it;
-        st = flt_modal_pk_mode(&c, &r, speed, i, flt_c(0.0, c.wn[i]), 0, &s, 0, &it);
-        if (st != FLUTTER_OK) return st;
-        modes[i].freq = s.im;
-        modes[i].decay = s.re;
-        modes[i].k = m->b * s.im / speed;
-        modes[i].iterations = it;
-    }
-    for (i = 1; i < c.n; ++i) {
-        flutter_mode t = modes[i];
-        for (j = i; j > 0 && modes[j - 1].freq > t.freq; --j) modes[j] = modes[j - 1];
-        modes[j] = t;
-    }
-    return FLUTTER_OK;
-}
-
-typedef struct flt_modal_pk_bracket {
-    const flt_modal *c;
-    const flt_opts *r;
-    double U0, U1;
-    flutter_complex s0, s1, s;
-} flt_modal_pk_bracket;
-
-static int flt_modal_pk_decay(void *user, double U, double *fx)
-{
-    flt_modal_pk_bracket *b = (flt_modal_pk_bracket *)user;
-    double t = (U - b->U0) / (b->U1 - b->U0);
-    flutter_complex g = flt_add(b->s0, flt_scale(flt_sub(b->s1, b->s0), t));
-    int it, st = flt_modal_pk_mode(b->c, b->r, U, -1, g, 0, &b->s, 0, &it);
-    if (st != FLUTTER_OK) return st;
-    *fx = b->s.re;
-    return FLUTTER_OK;
-}
-
-/* The p-k sweep: modes followed by eigenvalue continuity (each starts from
-   its last root) and confirmed by MAC against the last eigenvectors; a
-   label swap is taken where the correlation says so. */
-static int flt_modal_pk_sweep(const flt_modal *c, const flt_opts *r, flt_modal_out *w)
-{
-    flutter_complex prev[FLTI_NMAX], cur[FLTI_NMAX];
-    flutter_complex pv[FLTI_NMAX * FLTI_NMAX], cv[FLTI_NMAX * FLTI_NMAX];
-    const flutter_modal *m = c->m;
-    double Uprev = 0.0, Uref = m->b * c->wn[0];
-    int n = c->n, j, i, q, st, it;
-    for (j = 0; j <= r->v_points; ++j) {
-        double U = flt_sweep_v(r, j) * Uref;
-        for (i = 0; i < n; ++i) {
-            if (j == 0) st = flt_modal_pk_mode(c, r, U, i, flt_c(0.0, c->wn[i]), 0, &cur[i], &cv[i * n], &it);
-            else st = flt_modal_pk_mode(c, r, U, -1, prev[i], 0, &cur[i], &cv[i * n], &it);
-            if (st != FLUTTER_OK) return st;
-            /* two modes on one root: the one that came from farther gives it
-               up and takes the nearest other root */
-            for (q = 0; q < i && j > 0; ++q) {
-                if (flt_abs(flt_sub(cur[i], cur[q])) > 1e-7 * (flt_abs(cur[i]) + flt_abs(cur[q]))) continue;
-                {
-                    int lose = flt_abs(flt_sub(prev[i], cur[i])) >= flt_abs(flt_sub(prev[q], cur[q])) ? i : q;
-                    flutter_complex held = cur[lose == i ? q : i];
-                    st = flt_modal_pk_mode(c, r, U, -1, prev[lose], &held, &cur[lose], &cv[lose * n], &it);
-                    if (st != FLUTTER_OK) return st;
-                }
-            }
-            if (j == 0 && cur[i].re > 0.0) w->unstable_start = 1;
-        }
-        if (w->unstable_start && !w->want_crossings) return FLUTTER_OK;
-        if (j > 0) {
-            /* MAC check: relabel where another mode's new shape correlates
-               clearly better with this mode's last shape */
-            for (i = 0; i < n; ++i) {
-                double self = flt_mac(n, &pv[i * n], &cv[i * n]);
-                for (q = i + 1; q < n; ++q) {
-                    double cross1 = flt_mac(n, &pv[i * n], &cv[q * n]);
-                    double cross2 = flt_mac(n, &pv[q * n], &cv[i * n]);
-                    double other = flt_mac(n, &pv[q * n], &cv[q * n]);
-                    if (cross1 + cross2 > self + other + 0.5) {
-                        flutter_complex t = cur[i];
-                        int e;
-                        cur[i] = cur[q];
-                        cur[q] = t;
-                        for (e = 0; e < n; ++e) {
-                            flutter_complex tv = cv[i * n + e];
-                            cv[i * n + e] = cv[q * n + e];
-                            cv[q * n + e] = tv;
-                        }
-                        self = flt_mac(n, &pv[i * n], &cv[i * n]);
-                    }
-                }
-            }
-            for (i = 0; i < n; ++i) {
-                double Ur;
-                flt_modal_pk_bracket b;
-                flutter_modal_point p;
-                if ((prev[i].re < 0.0) == (cur[i].re < 0.0)) continue;
-                b.c = c; b.r = r; b.U0 = Uprev; b.U1 = U; b.s0 = prev[i]; b.s1 = cur[i];
-                st = flt_brent(flt_modal_pk_decay, &b, Uprev, U, prev[i].re, cur[i].re, r->tol, r->max_iter, &Ur);
-                if (st != FLUTTER_OK) return st;
-                {
-                    double dummy;
-                    if ((st = flt_modal_pk_decay(&b, Ur, &dummy)) != FLUTTER_OK) return st;
-                }
-                p.speed = Ur;
-                p.omega = b.s.im;
-                p.k = m->b * b.s.im / Ur;
-                p.mode = i;
-                p.onset = cur[i].re > prev[i].re;
-                p.divergence = b.s.im == 0.0;
-                flt_modal_record(w, &p);
-            }
-            if (!w->want_crossings && w->have_best) return FLUTTER_OK;
-        }
-        for (i = 0; i < n; ++i) prev[i] = cur[i];
-        for (i = 0; i < n * n; ++i) pv[i] = cv[i];
-        Uprev = U;
-    }
-    return FLUTTER_OK;
-}
-
-FLUTTER_DEF int flutter_modal_pk_method(const flutter_modal *m, const flutter_options *o,
-                                        flutter_modal_point *out)
-{
-    flt_opts r;
-    flt_modal c;
-    flt_modal_out w;
-    int st;
-    if (!out) return FLUTTER_EINVAL;
-    if ((st = flt_modal_setup(m, o, &r, &c)) != FLUTTER_OK) return st;
-    flt_modal_out_init(&w);
-    if ((st = flt_modal_pk_sweep(&c, &r, &w)) != FLUTTER_OK) return st;
-    if (w.unstable_start) return FLUTTER_EUNSTABLE;
-    if (!w.have_best) return FLUTTER_NO_FLUTTER;
-    *out = w.best;
-    return FLUTTER_OK;
-}
-
-FLUTTER_DEF int flutter_modal_pk_crossings(const flutter_modal *m, const flutter_options *o,
-                                           flutter_modal_point *out, int capacity, int *count)
-{
-    flt_opts r;
-    flt_modal c;
-    flt_modal_out w;
-    int st;
-    if (!count || capacity < 0 || (!out && capacity > 0)) return FLUTTER_EINVAL;
-    if ((st = flt_modal_setup(m, o, &r, &c)) != FLUTTER_OK) return st;
-    flt_modal_out_init(&w);
-    w.pts = out;
-    w.cap = capacity;
-    w.want_crossings = 1;
-    if ((st = flt_modal_pk_sweep(&c, &r, &w)) != FLUTTER_OK) return st;
-    return flt_crossings_status(w.count, capacity, out != 0, w.unstable_start, count);
-}
 
 #ifdef __cplusplus
 }

@@ -557,6 +557,15 @@ static void test_modal_section_pk(void)
             test_close(fm.k, fs.k, 1e-9, __FILE__, __LINE__, what);
             snprintf(what, sizeof what, "%s %s: p-k mode %d = branch %d, onset %d", tc->name, mname, fm.mode,
                      fs.branch, fm.onset);
+            if (fs.divergence) {
+                /* divergence first: V_D = sqrt(mu r2 / (1 + 2a)) (C(0) = 1), both */
+                double vd = sqrt(tc->s.mu * tc->s.r2 / (1.0 + 2.0 * tc->s.a));
+                test_report(fm.divergence == 1 && fm.onset == 1, __FILE__, __LINE__, what);
+                snprintf(what, sizeof what, "%s %s modal p-k divergence = sqrt(mu r2/(1 + 2a))", tc->name, mname);
+                test_close(fs.speed, vd, 1e-12, __FILE__, __LINE__, what);
+                test_close(fm.speed, vd, 1e-9, __FILE__, __LINE__, what);
+                continue;
+            }
             test_report(fm.mode == fs.branch && fm.onset == 1 && fm.divergence == 0, __FILE__, __LINE__, what);
             /* at g = 0 the p-k flutter point is the K-method's (p = ik there) */
             tm_kref_find(ref, nref, tc->name, mname, 0.0, &r0, &none);
@@ -979,12 +988,12 @@ static void test_modal_invalid(void)
             snprintf(what, sizeof what, "callback NaN: flutter_modal_%s", TM_FN_NAMES[f]);
             test_status(TM_FNS[f](&sm2.sys), FLUTTER_ECALLBACK, __FILE__, __LINE__, what);
             if (f == 0) continue;           /* aero makes one call only */
-            /* flutter_modal_pk at one speed makes a few dozen calls, the sweeps hundreds */
-            sm2.nan_at_call = 0; sm2.fail_at_call = f == 4 ? 5 : 150; sm2.calls = 0;
+            /* flutter_modal_pk at one speed makes a few dozen calls, the sweeps more than 20 */
+            sm2.nan_at_call = 0; sm2.fail_at_call = f == 4 ? 5 : 20; sm2.calls = 0;
             snprintf(what, sizeof what, "callback fails at call %d: flutter_modal_%s", sm2.fail_at_call,
                      TM_FN_NAMES[f]);
             test_status(TM_FNS[f](&sm2.sys), FLUTTER_ECALLBACK, __FILE__, __LINE__, what);
-            sm2.nan_at_call = f == 4 ? 5 : 150; sm2.fail_at_call = 0; sm2.calls = 0;
+            sm2.nan_at_call = f == 4 ? 5 : 20; sm2.fail_at_call = 0; sm2.calls = 0;
             snprintf(what, sizeof what, "callback NaN at call %d: flutter_modal_%s", sm2.nan_at_call, TM_FN_NAMES[f]);
             test_status(TM_FNS[f](&sm2.sys), FLUTTER_ECALLBACK, __FILE__, __LINE__, what);
         }

@@ -157,6 +157,21 @@ static int tp_report(int ok, int line, const char *fmt, ...)
 
 static double tp_rel(double got, double want) { return fabs(got - want) / fabs(want); }
 
+/* Static divergence, incompressible (C(0) = 1 for both C models):
+   V_D = sqrt(mu r2 / (1 + 2a)), none (HUGE_VAL) for 1 + 2a <= 0. */
+static double tp_vd(const flutter_section *s)
+{
+    return 1.0 + 2.0 * s->a > 0.0 ? sqrt(s->mu * s->r2 / (1.0 + 2.0 * s->a)) : HUGE_VAL;
+}
+
+/* A p-k result that is divergence: at the closed-form V_D, before every K onset at or below vf. */
+static int tp_pk_divergence_ok(const flutter_section *s, const flutter_point *pk, double vf)
+{
+    double vd = tp_vd(s);
+    return pk->divergence == 1 && pk->onset == 1 && pk->freq == 0.0 && vd < HUGE_VAL
+           && tp_rel(pk->speed, vd) <= 1e-12 && pk->speed <= vf * (1.0 + 1e-12);
+}
+
 /* xorshift64 (Marsaglia 2003), 53-bit uniform doubles in [0, 1). */
 typedef struct tp_rng { unsigned long long s; } tp_rng;
 
@@ -250,6 +265,13 @@ static void tp_k_vs_pk(void)
                 }
                 b = sk == FLUTTER_OK ? tp_lowest_onset(pts, n, 0.05, o.v_max) : -1;
                 if (b < 0) {
+                    if (sp == FLUTTER_OK && pk.divergence) {
+                        tp_report(tp_pk_divergence_ok(s, &pk, HUGE_VAL) && pk.speed <= o.v_max, __LINE__,
+                                  "draw %d C=%d g=%g: K-method no onset, p-k divergence V %.17g, V_D %.17g  " TP_SEC_FMT,
+                                  i, model, o.g, pk.speed, tp_vd(s), TP_SEC_ARGS(*s));
+                        ++none;
+                        continue;
+                    }
                     tp_report(sp == FLUTTER_NO_FLUTTER, __LINE__,
                               "draw %d C=%d g=%g: K-method no onset in V range, p-k status %d V %.17g%s  " TP_SEC_FMT,
                               i, model, o.g, sp, sp == FLUTTER_OK ? pk.speed : 0.0,
@@ -259,6 +281,13 @@ static void tp_k_vs_pk(void)
                     continue;
                 }
                 ++flutters;
+                if (sp == FLUTTER_OK && pk.divergence) {
+                    /* the p-k method reports the first instability: divergence before the onset */
+                    tp_report(tp_pk_divergence_ok(s, &pk, pts[b].speed), __LINE__,
+                              "draw %d C=%d g=%g: p-k divergence V %.17g, V_D %.17g, K-method onset %.17g  " TP_SEC_FMT,
+                              i, model, o.g, pk.speed, tp_vd(s), pts[b].speed, TP_SEC_ARGS(*s));
+                    continue;
+                }
                 if (!tp_report(sp == FLUTTER_OK, __LINE__,
                                "draw %d C=%d g=%g: K-method onset V=%.17g, p-k status %d  " TP_SEC_FMT, i, model, o.g,
                                pts[b].speed, sp, TP_SEC_ARGS(*s)))
@@ -791,7 +820,8 @@ static void tp_density(void)
                 tp_report(pst[d] == pst[1], __LINE__, "draw %d: v_points %d p-k status %d, v_points 200 %d", i, pts[d],
                           pst[d], pst[1]);
                 if (pst[d] == FLUTTER_OK && pst[1] == FLUTTER_OK)
-                    tp_report(tp_rel(p[d].speed, p[1].speed) <= 1e-10 && tp_rel(p[d].k, p[1].k) <= 1e-10, __LINE__,
+                    tp_report(tp_rel(p[d].speed, p[1].speed) <= 1e-10 && p[d].divergence == p[1].divergence
+                                  && (p[d].divergence || tp_rel(p[d].k, p[1].k) <= 1e-10), __LINE__,
                               "draw %d: v_points %d V %.17g, v_points 200 V %.17g", i, pts[d], p[d].speed, p[1].speed);
             }
             pk_same += pst[1] == FLUTTER_OK;
