@@ -23,7 +23,15 @@ CMAKEDIR    ?= $(LIBDIR)/cmake/flutter
 VERSION     := $(shell sed -n 's/^\#define FLUTTER_VERSION_STRING "\(.*\)"/\1/p' flutter.h)
 VERSION_MAJOR := $(firstword $(subst ., ,$(VERSION)))
 
-.PHONY: all test run bench examples clean compile-checks install uninstall check-packaging docs reliability
+# The numpy/scipy modal p-k peer (numpy_modal_pk.py), outside the repository;
+# make bench / make modal-bench skip it with a message where it is absent.
+PEER_DIR    ?= ../shared/peers/modal
+# make stack: the whole thread stack (bytes) in which the n = 16 modal
+# K-method and modal p-k must still give their answer (bench/stack.c --check).
+STACK_CHECK ?= 65536
+
+.PHONY: all test run bench examples clean compile-checks install uninstall check-packaging docs reliability \
+        stack modal-bench
 
 all: $(B)/run_tests $(EXAMPLES) $(B)/flutter
 
@@ -101,14 +109,35 @@ uninstall:
 	rm -f $(DESTDIR)$(CMAKEDIR)/flutterConfig.cmake $(DESTDIR)$(CMAKEDIR)/flutterConfigVersion.cmake
 	-rmdir $(DESTDIR)$(CMAKEDIR) 2>/dev/null
 
-# Timings (medians), evaluations and accuracy; the OpenMP grid; instruction
-# counts under callgrind when valgrind is there. See bench/README.md.
-bench: | $(B)
+# Timings (medians), evaluations and accuracy; the OpenMP grid; the modal
+# solvers up to n = 16 beside the numpy peer; stack use; instruction counts
+# under callgrind when valgrind is there. See bench/README.md.
+bench: $(B)/modal $(B)/stack | $(B)
 	$(CC) -std=c99 -O2 -I. bench/bench.c -o $(B)/bench -lm
 	./$(B)/bench
 	$(CC) -std=c99 -O2 -fopenmp -I. examples/omp_grid.c -o $(B)/omp_grid_omp -lm
 	./$(B)/omp_grid_omp
-	if command -v valgrind >/dev/null; then bash bench/callgrind.sh; fi
+	./$(B)/modal --peer '$(PEER_DIR)' --python '$(PYTHON)'
+	./$(B)/stack
+	./$(B)/stack --check $(STACK_CHECK)
+	if command -v valgrind >/dev/null; then bash bench/callgrind.sh && bash bench/modal_callgrind.sh; fi
+
+$(B)/modal: bench/modal.c bench/goland16_model.h flutter.h | $(B)
+	$(CC) -std=c99 -O2 -I. bench/modal.c -o $@ -lm
+
+$(B)/stack: bench/stack.c bench/goland16_model.h flutter.h | $(B)
+	$(CC) -std=c99 -O2 -pthread -I. bench/stack.c -o $@ -lm
+
+# flutter_modal_k_method and flutter_modal_pk_method on the Goland wing,
+# n = 2 to 16, against the peer in $(PEER_DIR) (bench/modal.c).
+modal-bench: $(B)/modal
+	./$(B)/modal --peer '$(PEER_DIR)' --python '$(PYTHON)'
+
+# Stack high-water mark of every solver at n = 2 and n = FLUTTER_MAX_MODES,
+# then the n = 16 modal solvers in a STACK_CHECK-byte thread (bench/stack.c).
+stack: $(B)/stack
+	./$(B)/stack
+	./$(B)/stack --check $(STACK_CHECK)
 
 examples: $(EXAMPLES)
 

@@ -123,6 +123,17 @@ static void c_sdof(void *v) { ctx *c = (ctx *)v; c->status = flutter_sdof(-0.8, 
 static void c_modal_k(void *v) { ctx *c = (ctx *)v; c->status = flutter_modal_k_method(c->modal, &c->o, &c->mp); }
 static void c_modal_pk(void *v) { ctx *c = (ctx *)v; c->status = flutter_modal_pk_method(c->modal, &c->o, &c->mp); }
 
+/* The Goland Q(k) callback, counted. FLUTTER_AERO_HOOK fires twice per
+   modal Q(k) with it (in the library, and in the flutter_coefficients the
+   callback calls), so the modal rows report these calls instead: one per
+   evaluation (bench/modal.c does the same). */
+static long bench_qcalls;
+static int bench_goland_q(void *user, double k, double mach, flutter_complex *Q)
+{
+    ++bench_qcalls;
+    return goland_qfn(user, k, mach, Q);
+}
+
 static volatile double sink;
 typedef struct theo_ctx { double k[64]; } theo_ctx;
 static void c_theo(void *v)
@@ -288,21 +299,32 @@ int main(int argc, char **argv)
         c.o.tol = 0.0;
     }
 
-    printf("\nn modes (Goland wing, beam shapes, sea level; U_F ref. tests/data/goland.txt):\n");
+    printf("\nn modes (Goland wing, beam shapes, sea level; evals: Q(k) callback calls; n up to 16 and the\n"
+           "modal peer: build/modal):\n");
     {
         static const int nbt[5][2] = { { 1, 1 }, { 2, 2 }, { 3, 3 }, { 4, 4 }, { 5, 5 } };
         for (i = 0; i < (quick ? 2 : 5); ++i) {
             goland_model gm;
             flutter_modal md;
             char name[64];
+            long q;
             if (goland_init(&gm, nbt[i][0], nbt[i][1], 1.225) != 0) continue;
             md = goland_system(&gm);
+            md.aero = bench_goland_q;
             c.modal = &md;
+            bench_qcalls = 0;
+            c_modal_k(&c);
+            q = bench_qcalls;
             r = bench_run(c_modal_k, &c);
+            r.evals = q;
             snprintf(name, sizeof name, "modal_k_method n = %d", gm.n);
             snprintf(acc, sizeof acc, "U_F = %.4f m/s", c.mp.speed);
             print_row(name, r, acc);
+            bench_qcalls = 0;
+            c_modal_pk(&c);
+            q = bench_qcalls;
             r = bench_run(c_modal_pk, &c);
+            r.evals = q;
             snprintf(name, sizeof name, "modal_pk_method n = %d", gm.n);
             snprintf(acc, sizeof acc, "U_F = %.4f m/s", c.mp.speed);
             print_row(name, r, acc);

@@ -14,25 +14,32 @@
 
    Bounds (from flutter.h):
      flutter_coefficients          1.
-     flutter_k_method, _crossings  (N + 1) + (I + 1) R  (the manual), R the
-                                   sign changes refined (crossings and
-                                   rejected branch swaps), R <= 2 (G - 1). The
-                                   sweep evaluates each grid point at most
-                                   once ("no point is evaluated twice"):
-                                   checked separately, as "grid repeats".
-                                   Brent makes at most I evaluations, then
-                                   one more at its root.
+     flutter_k_method, _crossings  (N + 1) + W (2 (I + 1) + 62) 2 (the
+                                   manual), W the intervals the sweep
+                                   accepts, W <= G - 1: per interval and
+                                   branch a sign change refined by Brent (at
+                                   most I evaluations, then one at its root)
+                                   or a hidden pair of crossings (a golden-
+                                   section extremum search of at most 62,
+                                   then two Brent refinements). The sweep
+                                   evaluates each grid point at most once
+                                   ("no point is evaluated twice"): checked
+                                   separately, as "grid repeats".
      flutter_vg_table              exactly N + 1.
      flutter_sdof                  (N + 1) + (I + 1) S, S = sign changes of
                                    k [Im m_alpha - g (inertia + Re m_alpha)]
                                    on G (Brent, then one
                                    evaluation at its root).
      flutter_p, flutter_p_method   0 (polynomial aerodynamics, no C(k)).
-     flutter_pk                    2 I (each mode iterates at most I times,
-                                   one evaluation per iteration).
-     flutter_pk_table              2 n I for n speeds.
-     flutter_pk_method             I (2 + 2 A) + 2 (I + 3 + I (I + 1)):
-                                   the two modes at v_min, then two per
+     flutter_pk                    3 I (each mode iterates at most I times,
+                                   one evaluation per iteration; a mode
+                                   that met the other's root once more).
+     flutter_pk_table              3 I + (n - 1) 511 (4 I) for n speeds: each
+                                   step halved up to 8 times (511 trials at
+                                   most), a trial two modes and at most two
+                                   re-solves of a shared root.
+     flutter_pk_method             I (2 + 4 A) + 2 (I + 3 + I (I + 1)):
+                                   the two modes at v_min, then four per
                                    attempted step, A <= 2 P + 4 attempts (a
                                    rejected step halves the step length,
                                    1..16, an accepted one at most doubles
@@ -52,14 +59,20 @@
      flutter_altitude_for_*        (92 scan points + I Brent steps + 1)
                                    match points of at most I solves each.
      flutter_modal_aero            1.
-     flutter_modal_k_method,       (N + 1) + (I + 1) R, R <= n N.
-       _k_crossings
+     flutter_modal_k_method,       (N + 1) + W n (2 (I + 1) + 62), W <= N
+       _k_crossings                accepted intervals, as the section's.
      flutter_modal_vg_table        exactly N + 1.
-     flutter_modal_pk              n I.
-     flutter_modal_pk_method,      (P + 1) n I + C (I + 1) I: every mode at
-       _pk_crossings               every speed, then per crossing Brent on
-                                   U, each step (and the final one) a p-k
-                                   iteration of at most I evaluations.
+     flutter_modal_pk              2 n I (a mode that met another's root
+                                   once more).
+     flutter_modal_pk_method,      3 + n (I + 1) + A (n^2 I + n) + C (I + 3 +
+       _pk_crossings               (I + 1) I): the divergence (three Q), the
+                                   modes and their shapes at v_min, then A <=
+                                   2 P + 4 attempted steps of n modes, each
+                                   with at most n (n - 1) re-solves of a
+                                   shared root, and a shape per mode; per
+                                   crossing the K refinement (2 + I + 1) and,
+                                   if that misses, Brent on U whose every
+                                   step is a p-k iteration of at most I.
 
    Build and run from the repository root (mk/reliability.mk, workbound):
      cc -std=c99 -O2 tests/workbound.c -o build/rel/workbound -lm && build/rel/workbound */
@@ -217,6 +230,12 @@ static unsigned long wb_grid_evals(unsigned long from, unsigned long to, int *re
     return g;
 }
 
+/* The K-method's evaluations beyond its grid points, per accepted interval:
+   for each of its two branches a sign change refined by Brent (I, then one
+   at its root) or a hidden pair (an extremum search of at most 62
+   evaluations, then two Brent refinements). */
+#define WB_K_PER_INTERVAL(I) (2.0 * (2.0 * ((double)(I) + 1.0) + 62.0))
+
 /* The stream of a composite call split into its inner solves, each of which
    starts with the evaluation at exactly k_max; each solve must keep to the
    K-method (or one-DOF) sweep bound with C <= 2 (G - 1) (or S <= G - 1).
@@ -231,7 +250,7 @@ static long wb_segments(int f, int sdof, const wb_opts *r)
         if (i == n || (i > 0 && wb_k[i] == r->kmax)) {
             int rep;
             unsigned long g = wb_grid_evals(start, i, &rep), e = i - start;
-            double per = sdof ? (double)r->I + 1.0 : 2.0 * ((double)r->I + 1.0);
+            double per = sdof ? (double)r->I + 1.0 : WB_K_PER_INTERVAL(r->I);
             double B = (double)(r->N + 1) + per * (g > 0 ? (double)(g - 1) : 0.0);
             if (e && (g > (unsigned long)r->N + 1 || (double)e > B)) bad = 1;
             if (rep) ++W[f].repeats;
@@ -252,7 +271,7 @@ static long wb_segments(int f, int sdof, const wb_opts *r)
    bound with C <= 2 N (K-method) or S <= N (one-DOF). */
 static double wb_solves_bound(int solves, const wb_opts *r, int sdof)
 {
-    double per = sdof ? (double)r->I + 1.0 : 2.0 * ((double)r->I + 1.0);
+    double per = sdof ? (double)r->I + 1.0 : WB_K_PER_INTERVAL(r->I);
     return (double)solves * ((double)(r->N + 1) + per * (double)r->N);
 }
 
@@ -380,8 +399,8 @@ static void wb_kmethod(int f, const flutter_section *s, const flutter_options *o
        swaps the root check rejected, which the caller cannot see; two per
        interval walked at most */
     (void)C;
-    C = g > 0 ? (int)(2 * (g - 1)) : 0;
-    B = (double)(r.N + 1) + ((double)r.I + 1.0) * (double)C;
+    C = g > 0 ? (int)(g - 1) : 0;
+    B = (double)(r.N + 1) + WB_K_PER_INTERVAL(r.I) * (double)C;
     wb_check(f, st, B, 0);
 }
 
@@ -467,16 +486,16 @@ static void wb_sections(void)
                     wb_reset_cb();
                     wb_start();
                     st = flutter_pk(s, V[n], &o, modes);
-                    wb_check(F_PK, st, 2.0 * I, 0);
+                    wb_check(F_PK, st, 3.0 * I, 0);
                 }
                 wb_reset_cb();
                 wb_start();
                 st = flutter_pk_table(s, &o, V, 6, modes);
-                wb_check(F_PKT, st, 2.0 * 6.0 * I, 0);
+                wb_check(F_PKT, st, 3.0 * I + 5.0 * 511.0 * 4.0 * I, 0);
                 wb_reset_cb();
                 wb_start();
                 st = flutter_pk_method(s, &o, &p);
-                wb_check(F_PKM, st, I * (2.0 + 2.0 * A) + 2.0 * (I + 3.0 + I * (I + 1.0)), 0);
+                wb_check(F_PKM, st, I * (2.0 + 4.0 * A) + 2.0 * (I + 3.0 + I * (I + 1.0)), 0);
             }
         }
 }
@@ -697,7 +716,7 @@ static void wb_modals(void)
                     u.calls = 0;
                     wb_start();
                     st = f ? flutter_modal_k_crossings(&u.sys, &o, wb_modal_pts(), 64, &count) : flutter_modal_k_method(&u.sys, &o, &p);
-                    wb_check(f ? F_MKC : F_MK, st, (double)(r.N + 1) + (I + 1.0) * (double)C, 0);
+                    wb_check(f ? F_MKC : F_MK, st, (double)(r.N + 1) + (2.0 * (I + 1.0) + 62.0) * (double)C, 0);
                 }
                 u.calls = 0;
                 wb_start();
@@ -706,14 +725,16 @@ static void wb_modals(void)
                 u.calls = 0;
                 wb_start();
                 st = flutter_modal_pk(&u.sys, 1.5, &o, modes);
-                wb_check(F_MPK, st, (double)n * I, 0);
+                wb_check(F_MPK, st, (double)n * 2.0 * I, 0);
                 for (f = 0; f < 2; ++f) {
                     C = wb_modal_crossings(&u, &o, 1);
                     if (C < 0) C = (int)(P + 1.0) * n;   /* a failed sweep: at most one crossing per mode per step */
                     u.calls = 0;
                     wb_start();
                     st = f ? flutter_modal_pk_crossings(&u.sys, &o, wb_modal_pts(), 64, &count) : flutter_modal_pk_method(&u.sys, &o, &p);
-                    wb_check(f ? F_MPKC : F_MPKM, st, (P + 1.0) * (double)n * I + (double)C * (I + 1.0) * I, 0);
+                    wb_check(f ? F_MPKC : F_MPKM, st,
+                             3.0 + (double)n * (I + 1.0) + (2.0 * P + 4.0) * ((double)(n * n) * I + (double)n)
+                                 + (double)C * (I + 3.0 + (I + 1.0) * I), 0);
                 }
             }
     }
