@@ -1605,8 +1605,31 @@ static double flt_kdf(const flt_keng *e, double k, flutter_complex Y, flutter_co
 typedef struct flt_kbr {
     flt_keng *e;
     double k0, k1, kY;
-    flutter_complex Y0, Y1, Y;   /* ends, and the last root picked (at kY) */
+    flutter_complex Y0, Y1, Y, dY;   /* ends, and the last root picked (at kY) with its dY/dk */
+    flutter_complex X0, X1, dX0, dX1; /* with derivatives: the ends in X = Y / k^2 */
+    int hermite;
 } flt_kbr;
+
+/* A bracket on one branch between (k0, Y0, dY0) and (k1, Y1, dY1); with
+   derivatives the reference is the cubic Hermite interpolant in X = Y/k^2
+   (which follows a branch through near-coalescence, where the straight
+   line would cross to the other root), else the straight line in Y. */
+static void flt_kbr_init(flt_kbr *b, flt_keng *e, double k0, flutter_complex Y0, flutter_complex dY0, double k1,
+                         flutter_complex Y1, flutter_complex dY1)
+{
+    b->e = e;
+    b->k0 = k0; b->k1 = k1;
+    b->Y0 = Y0; b->Y1 = Y1;
+    b->Y = Y1; b->dY = dY1; b->kY = k1;
+    b->hermite = e->m->deriv;
+    if (b->hermite) {
+        double h = k1 - k0;
+        b->X0 = flt_scale(Y0, 1.0 / (k0 * k0));
+        b->X1 = flt_scale(Y1, 1.0 / (k1 * k1));
+        b->dX0 = flt_scale(flt_sub(dY0, flt_scale(Y0, 2.0 / k0)), h / (k0 * k0));
+        b->dX1 = flt_scale(flt_sub(dY1, flt_scale(Y1, 2.0 / k1)), h / (k1 * k1));
+    }
+}
 
 static int flt_kbr_root(flt_kbr *b, double k)
 {
@@ -1615,10 +1638,21 @@ static int flt_kbr_root(flt_kbr *b, double k)
     double t = (k - b->k0) / (b->k1 - b->k0), best = HUGE_VAL;
     int i, st = e->m->roots(e->m->model, k, Y, flt_kdY(e, FLTI_KTMP));
     if (st != FLUTTER_OK) return st;
-    ref = flt_add(b->Y0, flt_scale(flt_sub(b->Y1, b->Y0), t));
+    if (b->hermite) {
+        double h00 = (2.0 * t - 3.0) * t * t + 1.0, h10 = ((t - 2.0) * t + 1.0) * t;
+        double h01 = (3.0 - 2.0 * t) * t * t, h11 = (t - 1.0) * t * t;
+        ref = flt_scale(flt_add(flt_add(flt_scale(b->X0, h00), flt_scale(b->dX0, h10)),
+                                flt_add(flt_scale(b->X1, h01), flt_scale(b->dX1, h11))), k * k);
+    } else {
+        ref = flt_add(b->Y0, flt_scale(flt_sub(b->Y1, b->Y0), t));
+    }
     for (i = 0; i < e->m->n; ++i) {
         double d = flt_abs2(flt_sub(Y[i], ref));
-        if (!(d >= best)) { best = d; b->Y = Y[i]; }
+        if (!(d >= best)) {
+            best = d;
+            b->Y = Y[i];
+            b->dY = e->m->deriv ? flt_kdY(e, FLTI_KTMP)[i] : flt_c(0.0, 0.0);
+        }
     }
     b->kY = k;
     return FLUTTER_OK;
@@ -1634,22 +1668,100 @@ static int flt_kbr_f(void *user, double k, double *fx)
     return FLUTTER_OK;
 }
 
+/* df/dk of the picked root */
+static double flt_kbr_df(const flt_kbr *b)
+{
+    return (b->dY.im * b->Y.re - b->Y.im * b->dY.re) / (b->Y.re * b->Y.re);
+}
+
+/* The sign change of f on [a, b] by Newton's method with dY/dk, kept inside
+   the shrinking bracket (a step that leaves it bisects), from the root of
+   the cubic Hermite interpolant of the ends (their f and df/dk): two or
+   three evaluations where Brent takes eight. Stops when the Newton step is
+   below tol relative: the last point is then within it of the root. */
+static int flt_knewton(flt_kbr *br, double a, double fa, double da, double b, double fb, double db, double tol,
+                       int max_iter, double *root)
+{
+    double h = b - a, x, lo = a, hi = b, flo = fa, prev = 0.0;
+    int it, st;
+    {
+        /* Hermite cubic on s in [0, 1]: p(s) = fa + s (h da + s (c2 + s c3)) */
+        double c1 = h * da, c2 = 3.0 * (fb - fa) - 2.0 * h * da - h * db, c3 = 2.0 * (fa - fb) + h * da + h * db;
+        double s = fa / (fa - fb);
+        for (it = 0; it < 8; ++it) {
+            double ps = fa + s * (c1 + s * (c2 + s * c3)), dps = c1 + s * (2.0 * c2 + 3.0 * s * c3), sn;
+            if (dps == 0.0) break;
+            sn = s - ps / dps;
+            if (!(sn > 0.0 && sn < 1.0)) break;
+            s = sn;
+        }
+        x = a + s * h;
+    }
+    for (it = 0; it < max_iter; ++it) {
+        double f, d, xn, step;
+        int newton;
+        if ((st = flt_kbr_f(br, x, &f)) != FLUTTER_OK) return st;
+        if (f == 0.0) { *root = x; return FLUTTER_OK; }
+        if ((f < 0.0) == (flo < 0.0)) { lo = x; flo = f; } else hi = x;
+        d = flt_kbr_df(br);
+        xn = d != 0.0 && flt_finite(d) ? x - f / d : 0.5 * (lo + hi);
+        newton = (xn - lo) * (xn - hi) < 0.0;
+        if (!newton) xn = 0.5 * (lo + hi);
+        step = FLUTTER_FABS(xn - x);
+        if (step <= 0.5 * tol * FLUTTER_FABS(x) + 2.0 * DBL_EPSILON * FLUTTER_FABS(x)) {
+            *root = x;
+            return FLUTTER_OK;
+        }
+        if (newton && prev > 0.0 && step < 1e-3 * FLUTTER_FABS(x)
+            && step * step * step / (prev * prev) <= 0.25 * tol * FLUTTER_FABS(x)) {
+            /* quadratic convergence: the step after this one would be
+               (step / prev)^2 step, below the tolerance, so take the
+               Newton point with its root Y + dY step (error O(step^2)) */
+            br->Y = flt_add(br->Y, flt_scale(br->dY, xn - x));
+            br->kY = xn;
+            *root = xn;
+            return FLUTTER_OK;
+        }
+        prev = newton ? step : 0.0;
+        x = xn;
+    }
+    return FLUTTER_ENOCONV;
+}
+
+
 /* Refines the sign change of branch b's f between (k0, Y0, f0) on the high-k
    side and (k1, Y1, f1), records it if it is a root (not a branch swap). */
-static int flt_krefine(flt_keng *e, int b, double k0, flutter_complex Y0, double f0, double k1,
-                       flutter_complex Y1, double f1)
+typedef struct flt_kfound {
+    flt_cross x[2 * FLTI_NMAX];
+    int n, swap;
+} flt_kfound;
+
+static int flt_krefine(flt_keng *e, flt_kfound *out, int b, double k0, flutter_complex Y0, flutter_complex dY0,
+                       double f0, double k1, flutter_complex Y1, flutter_complex dY1, double f1)
 {
     flt_kbr br;
     flt_cross x;
     double kr;
     int st;
-    br.e = e; br.k0 = k0; br.k1 = k1; br.Y0 = Y0; br.Y1 = Y1; br.Y = Y1; br.kY = k1;
-    st = flt_brent(flt_kbr_f, &br, k0, k1, f0, f1, e->r->tol, e->r->max_iter, &kr);
+    flt_kbr_init(&br, e, k0, Y0, dY0, k1, Y1, dY1);
+    if (e->m->deriv) {
+        double d0, d1;
+        br.Y = Y0; br.dY = dY0;
+        d0 = flt_kbr_df(&br);
+        br.Y = Y1; br.dY = dY1;
+        d1 = flt_kbr_df(&br);
+        st = flt_knewton(&br, k0, f0, d0, k1, f1, d1, e->r->tol, e->r->max_iter, &kr);
+    } else {
+        st = flt_brent(flt_kbr_f, &br, k0, k1, f0, f1, e->r->tol, e->r->max_iter, &kr);
+    }
     if (st != FLUTTER_OK) return st;
     /* Brent's last evaluation is usually at kr; otherwise evaluate there */
     if (kr != br.kY && (st = flt_kbr_root(&br, kr)) != FLUTTER_OK) return st;
     if (!flt_z_valid(br.Y)) return FLUTTER_ENOCONV;
-    if (!flt_is_root(flt_kf(e, br.Y), f0, f1)) return FLUTTER_OK;   /* a branch swap */
+    if (!flt_is_root(flt_kf(e, br.Y), f0, f1)) {   /* a branch swap */
+        out->swap = 1;
+        return FLUTTER_OK;
+    }
     x.k = kr;
     x.speed = 1.0 / FLUTTER_SQRT(br.Y.re);
     x.freq = x.speed * kr * e->m->fscale;
@@ -1658,39 +1770,41 @@ static int flt_krefine(flt_keng *e, int b, double k0, flutter_complex Y0, double
        can turn back along a branch (the p-k method confirms the onset). */
     x.onset = f1 > f0;
     x.divergence = 0;
-    flt_record(e->w, &x);
+    FLUTTER_ASSERT(out->n < 2 * FLTI_NMAX);
+    out->x[out->n++] = x;
     return FLUTTER_OK;
 }
 
 /* The largest s f (s = +1 or -1) of branch b on [k0, k1], by golden-section
    search along the branch (to 1e-10 relative in k, at most 60 steps): an
    extremum of g that may hide a pair of crossings inside one interval. */
-static int flt_kextremum(flt_keng *e, flt_kbr *br, double s, double *kx, double *fx, flutter_complex *Yx)
+static int flt_kextremum(flt_keng *e, flt_kbr *br, double s, double *kx, double *fx, flutter_complex *Yx,
+                         flutter_complex *dYx)
 {
     const double gr = 0.38196601125010515;
     double a = br->k0, b = br->k1, x1 = a + gr * (b - a), x2 = b - gr * (b - a), f1, f2;
-    flutter_complex Y1, Y2;
+    flutter_complex Y1, Y2, D1, D2;
     int it, st;
     if ((st = flt_kbr_f(br, x1, &f1)) != FLUTTER_OK) return st;
-    Y1 = br->Y;
+    Y1 = br->Y; D1 = br->dY;
     if ((st = flt_kbr_f(br, x2, &f2)) != FLUTTER_OK) return st;
-    Y2 = br->Y;
+    Y2 = br->Y; D2 = br->dY;
     for (it = 0; it < 60 && FLUTTER_FABS(b - a) > 1e-10 * FLUTTER_FABS(a); ++it) {
         if (s * f1 >= s * f2) {
-            b = x2; x2 = x1; f2 = f1; Y2 = Y1;
+            b = x2; x2 = x1; f2 = f1; Y2 = Y1; D2 = D1;
             x1 = a + gr * (b - a);
             if ((st = flt_kbr_f(br, x1, &f1)) != FLUTTER_OK) return st;
-            Y1 = br->Y;
+            Y1 = br->Y; D1 = br->dY;
         } else {
-            a = x1; x1 = x2; f1 = f2; Y1 = Y2;
+            a = x1; x1 = x2; f1 = f2; Y1 = Y2; D1 = D2;
             x2 = b - gr * (b - a);
             if ((st = flt_kbr_f(br, x2, &f2)) != FLUTTER_OK) return st;
-            Y2 = br->Y;
+            Y2 = br->Y; D2 = br->dY;
         }
     }
     (void)e;
-    if (s * f1 >= s * f2) { *kx = x1; *fx = f1; *Yx = Y1; }
-    else { *kx = x2; *fx = f2; *Yx = Y2; }
+    if (s * f1 >= s * f2) { *kx = x1; *fx = f1; *Yx = Y1; *dYx = D1; }
+    else { *kx = x2; *fx = f2; *Yx = Y2; *dYx = D2; }
     return FLUTTER_OK;
 }
 
@@ -1770,43 +1884,60 @@ static int flt_kdoubtful(const flt_keng *e, int sp, int sc, int stt, const flutt
             d = flt_abs2(flt_sub(Yt[b], Yt[i]));
             if (d < sep) sep = d;
         }
+#ifdef FLT_DEBUG
+        printf("   doubt? j %d..%d b %d miss %.3g f %.3g %.3g hump %d\n", e->j[sc], e->j[stt], b, flt_abs2(flt_sub(Yt[b], pred[b])) / (0.09 * sep), flt_kf(e, Yc[b]), flt_kf(e, Yt[b]), flt_khump(e, b, sp, sc, stt));
+#endif
         if (flt_abs2(flt_sub(Yt[b], pred[b])) > 0.09 * sep) return 1;
         if (vc != vt) return 1;
         if (!vc) continue;
         fc = flt_kf(e, Yc[b]);
         ft = flt_kf(e, Yt[b]);
         if ((fc < 0.0) != (ft < 0.0)) continue;   /* bracketed: Brent takes it */
+        /* without derivatives: g within its own change of the available
+           damping may hide a pair; with them the Hermite test says so */
         df = FLUTTER_FABS(ft - fc);
-        if (FLUTTER_FABS(fc) < df || FLUTTER_FABS(ft) < df) return 1;
+        if (!e->m->deriv && (FLUTTER_FABS(fc) < df || FLUTTER_FABS(ft) < df)) return 1;
         if (flt_khump(e, b, sp, sc, stt)) return 1;
     }
     return 0;
 }
 
 /* Every crossing between two accepted sweep points: sign changes refined
-   by Brent; a hidden pair around an extremum located and both refined. */
-static int flt_kinterval(flt_keng *e, int sp, int sc, int stt)
+   (Newton with derivatives, else Brent); a hidden pair around an extremum
+   located and both refined. A sign change that is a branch swap, not a
+   root, in an interval longer than one grid step returns FLTI_SPLIT and
+   records nothing: the sweep bisects it. */
+#define FLTI_SPLIT 100
+
+static int flt_kinterval(flt_keng *e, int sp, int sc, int stt, int may_split)
 {
-    int b, st;
+    flt_kfound fd;
+    int b, st, i;
+    fd.n = fd.swap = 0;
     for (b = 0; b < e->m->n; ++b) {
         flutter_complex Yc = flt_kY(e, sc)[b], Yt = flt_kY(e, stt)[b];
         double fc, ft;
         if (!flt_z_valid(Yc) || !flt_z_valid(Yt)) continue;
         fc = flt_kf(e, Yc);
         ft = flt_kf(e, Yt);
+        flutter_complex z = flt_c(0.0, 0.0);
+        flutter_complex dYc = e->m->deriv ? flt_kdY(e, sc)[b] : z, dYt = e->m->deriv ? flt_kdY(e, stt)[b] : z;
         if ((fc < 0.0) != (ft < 0.0)) {
-            if ((st = flt_krefine(e, b, e->k[sc], Yc, fc, e->k[stt], Yt, ft)) != FLUTTER_OK) return st;
+            if ((st = flt_krefine(e, &fd, b, e->k[sc], Yc, dYc, fc, e->k[stt], Yt, dYt, ft)) != FLUTTER_OK)
+                return st;
         } else if (flt_khump(e, b, sp, sc, stt)) {
             flt_kbr br;
-            flutter_complex Yx;
+            flutter_complex Yx, dYx;
             double kx, fx, s = fc < 0.0 ? 1.0 : -1.0;
-            br.e = e; br.k0 = e->k[sc]; br.k1 = e->k[stt]; br.Y0 = Yc; br.Y1 = Yt; br.Y = Yt; br.kY = br.k1;
-            if ((st = flt_kextremum(e, &br, s, &kx, &fx, &Yx)) != FLUTTER_OK) return st;
+            flt_kbr_init(&br, e, e->k[sc], Yc, dYc, e->k[stt], Yt, dYt);
+            if ((st = flt_kextremum(e, &br, s, &kx, &fx, &Yx, &dYx)) != FLUTTER_OK) return st;
             if ((fx < 0.0) == (fc < 0.0)) continue;
-            if ((st = flt_krefine(e, b, e->k[sc], Yc, fc, kx, Yx, fx)) != FLUTTER_OK) return st;
-            if ((st = flt_krefine(e, b, kx, Yx, fx, e->k[stt], Yt, ft)) != FLUTTER_OK) return st;
+            if ((st = flt_krefine(e, &fd, b, e->k[sc], Yc, dYc, fc, kx, Yx, dYx, fx)) != FLUTTER_OK) return st;
+            if ((st = flt_krefine(e, &fd, b, kx, Yx, dYx, fx, e->k[stt], Yt, dYt, ft)) != FLUTTER_OK) return st;
         }
     }
+    if (fd.swap && may_split && e->j[stt] - e->j[sc] > 1) return FLTI_SPLIT;
+    for (i = 0; i < fd.n; ++i) flt_record(e->w, &fd.x[i]);
     return FLUTTER_OK;
 }
 
@@ -1858,7 +1989,25 @@ static int flt_ksweep(flt_keng *e)
             t = free_slots[--n_free];
             if ((st = flt_keval(e, t, jt)) != FLUTTER_OK) return st;
         }
-        if (n_hist >= 3) {
+        if (n_hist >= 2 && e->m->deriv) {
+            /* cubic Hermite extrapolation through the last two points and
+               their derivatives (in j: dY/dj = dY/dk k log_k_step) */
+            double h = (double)(e->j[sc] - e->j[sp]), u = (double)(e->j[t] - e->j[sp]) / h;
+            double h00 = (2.0 * u - 3.0) * u * u + 1.0, h10 = ((u - 2.0) * u + 1.0) * u;
+            double h01 = (3.0 - 2.0 * u) * u * u, h11 = (u - 1.0) * u * u;
+            double kp = e->k[sp], kc = e->k[sc], kt = e->k[t], L = e->r->log_k_step;
+            for (b = 0; b < n; ++b) {
+                /* in X = Y / k^2, nearly constant along a branch of nearly
+                   constant frequency: dX/dj = (dY/dk - 2 Y/k) L / k */
+                flutter_complex Xp = flt_scale(flt_kY(e, sp)[b], 1.0 / (kp * kp));
+                flutter_complex Xc = flt_scale(Yc[b], 1.0 / (kc * kc));
+                flutter_complex dXp = flt_scale(flt_sub(flt_kdY(e, sp)[b], flt_scale(flt_kY(e, sp)[b], 2.0 / kp)), h * L / kp);
+                flutter_complex dXc = flt_scale(flt_sub(flt_kdY(e, sc)[b], flt_scale(Yc[b], 2.0 / kc)), h * L / kc);
+                flutter_complex Xt = flt_add(flt_add(flt_scale(Xp, h00), flt_scale(dXp, h10)),
+                                             flt_add(flt_scale(Xc, h01), flt_scale(dXc, h11)));
+                pred[b] = flt_scale(Xt, kt * kt);
+            }
+        } else if (n_hist >= 3) {
             /* quadratic (Lagrange) extrapolation through the last three points */
             int sq = hist[(n_hist - 3) % 3];
             double x0 = (double)e->j[sq], x1 = (double)e->j[sp], x2 = (double)e->j[sc], x = (double)e->j[t];
@@ -1872,8 +2021,12 @@ static int flt_ksweep(flt_keng *e)
             double u = (double)(e->j[t] - e->j[sc]) / (double)(e->j[sc] - e->j[sp]);
             for (b = 0; b < n; ++b) pred[b] = flt_add(Yc[b], flt_scale(flt_sub(Yc[b], flt_kY(e, sp)[b]), u));
         } else if (e->m->deriv) {
-            double dk = e->k[t] - e->k[sc];
-            for (b = 0; b < n; ++b) pred[b] = flt_add(Yc[b], flt_scale(flt_kdY(e, sc)[b], dk));
+            /* first order in X = Y / k^2 */
+            double kc = e->k[sc], kt = e->k[t];
+            for (b = 0; b < n; ++b) {
+                flutter_complex dX = flt_scale(flt_sub(flt_kdY(e, sc)[b], flt_scale(Yc[b], 2.0 / kc)), 1.0 / (kc * kc));
+                pred[b] = flt_scale(flt_add(flt_scale(Yc[b], 1.0 / (kc * kc)), flt_scale(dX, kt - kc)), kt * kt);
+            }
         } else {
             for (b = 0; b < n; ++b) pred[b] = Yc[b];
         }
@@ -1885,7 +2038,15 @@ static int flt_ksweep(flt_keng *e)
             pend[top++] = m;
             continue;
         }
-        if ((st = flt_kinterval(e, sp, sc, t)) != FLUTTER_OK) return st;
+        st = flt_kinterval(e, sp, sc, t, top < 6 && n_free > 0);
+        if (st == FLTI_SPLIT) {
+            int m = free_slots[--n_free];
+            pend[top++] = t;
+            if ((st = flt_keval(e, m, (e->j[sc] + e->j[t]) / 2)) != FLUTTER_OK) return st;
+            pend[top++] = m;
+            continue;
+        }
+        if (st != FLUTTER_OK) return st;
         /* the history ring: the oldest point's slot is freed */
         if (n_hist >= 3) free_slots[n_free++] = hist[n_hist % 3];
         hist[n_hist % 3] = t;
@@ -2264,7 +2425,7 @@ static int flt_pk_refine_k(const flt_pkmodel *m, const flt_opts *r, double uc, d
         f0 = flt_kf(&e, Y0[i0]);
         f1 = flt_kf(&e, Y1[i1]);
         if ((f0 < 0.0) == (f1 < 0.0)) return FLUTTER_OK;
-        br.e = &e; br.k0 = kc; br.k1 = kt; br.Y0 = Y0[i0]; br.Y1 = Y1[i1]; br.Y = Y1[i1]; br.kY = kt;
+        flt_kbr_init(&br, &e, kc, Y0[i0], Y0[i0], kt, Y1[i1], Y1[i1]);
         if ((st = flt_brent(flt_kbr_f, &br, kc, kt, f0, f1, r->tol, r->max_iter, &kr)) != FLUTTER_OK) return st;
         if (kr != br.kY && (st = flt_kbr_root(&br, kr)) != FLUTTER_OK) return st;
         if (!flt_z_valid(br.Y) || !flt_is_root(flt_kf(&e, br.Y), f0, f1)) return FLUTTER_OK;

@@ -16,7 +16,9 @@
      flutter_coefficients          1.
      flutter_k_method, _crossings  (N + 1) + W (2 (I + 1) + 62) 2 (the
                                    manual), W the intervals the sweep
-                                   accepts, W <= G - 1: per interval and
+                                   tries, W <= 2 (G - 1) (an interval whose
+                                   sign change is a branch swap is split,
+                                   at one new grid point): per interval and
                                    branch a sign change refined by Brent (at
                                    most I evaluations, then one at its root)
                                    or a hidden pair of crossings (a golden-
@@ -251,7 +253,7 @@ static long wb_segments(int f, int sdof, const wb_opts *r)
             int rep;
             unsigned long g = wb_grid_evals(start, i, &rep), e = i - start;
             double per = sdof ? (double)r->I + 1.0 : WB_K_PER_INTERVAL(r->I);
-            double B = (double)(r->N + 1) + per * (g > 0 ? (double)(g - 1) : 0.0);
+            double B = (double)(r->N + 1) + per * (g > 0 ? 2.0 * (double)(g - 1) : 0.0);
             if (e && (g > (unsigned long)r->N + 1 || (double)e > B)) bad = 1;
             if (rep) ++W[f].repeats;
             if (e) ++solves;
@@ -272,7 +274,7 @@ static long wb_segments(int f, int sdof, const wb_opts *r)
 static double wb_solves_bound(int solves, const wb_opts *r, int sdof)
 {
     double per = sdof ? (double)r->I + 1.0 : WB_K_PER_INTERVAL(r->I);
-    return (double)solves * ((double)(r->N + 1) + per * (double)r->N);
+    return (double)solves * ((double)(r->N + 1) + per * 2.0 * (double)r->N);
 }
 
 /* ------------------------------------------------------------------------ */
@@ -399,7 +401,7 @@ static void wb_kmethod(int f, const flutter_section *s, const flutter_options *o
        swaps the root check rejected, which the caller cannot see; two per
        interval walked at most */
     (void)C;
-    C = g > 0 ? (int)(g - 1) : 0;
+    C = g > 0 ? (int)(2 * (g - 1)) : 0;   /* intervals tried: accepted, or refined and then split */
     B = (double)(r.N + 1) + WB_K_PER_INTERVAL(r.I) * (double)C;
     wb_check(f, st, B, 0);
 }
