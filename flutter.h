@@ -2270,15 +2270,30 @@ static int flt_pk_same(flutter_complex a, flutter_complex b)
 
 /* Every mode at speed u from its guess g[i] (as s = u p): the mode that came
    from farther gives a shared root up and takes the nearest other. z[i] =
-   u p on return; *shared if two modes still hold one root. */
-static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const flutter_complex *g,
+   u p on return; *shared if two modes still hold one root. loosely: to
+   1e-8 in k but where a decay is near zero or two modes near one root
+   (a sweep point), else to the tolerance (a table row). */
+static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const flutter_complex *g, int loosely,
                         flutter_complex *z, int *it, int *shared)
 {
     flutter_complex p, others[FLTI_NMAX];
+    flt_opts loose = *r;
     int n = m->n, i, q, st, pass;
     *shared = 0;
+    /* every mode first to 1e-8 in k (a sweep point needs no more), then to
+       the tolerance where it decides something: a decay near zero, or two
+       modes near one root */
+    if (loosely && loose.tol < 1e-8) loose.tol = 1e-8;
     for (i = 0; i < n; ++i) {
-        if ((st = flt_pk_mode(m, r, u, -1, flt_scale(g[i], 1.0 / u), 0, 0, &p, &it[i])) != FLUTTER_OK) return st;
+        if ((st = flt_pk_mode(m, &loose, u, -1, flt_scale(g[i], 1.0 / u), 0, 0, &p, &it[i])) != FLUTTER_OK) return st;
+        z[i] = flt_scale(p, u);
+    }
+    for (i = 0; i < n && loose.tol > r->tol; ++i) {
+        int close = FLUTTER_FABS(z[i].re) <= 1e-5 * flt_abs(z[i]);
+        for (q = 0; q < n && !close; ++q)
+            close = q != i && flt_abs(flt_sub(z[i], z[q])) <= 1e-4 * (flt_abs(z[i]) + flt_abs(z[q]));
+        if (!close) continue;
+        if ((st = flt_pk_mode(m, r, u, -1, flt_scale(z[i], 1.0 / u), 0, 0, &p, &it[i])) != FLUTTER_OK) return st;
         z[i] = flt_scale(p, u);
     }
     for (pass = 0; pass < 2; ++pass) {
@@ -2325,6 +2340,9 @@ static int flt_pk_doubtful(int n, const flutter_complex *zp, double up, const fl
             d = flt_abs2(flt_sub(zt[i], zt[q]));
             if (d < sep) sep = d;
         }
+#ifdef FLT_DEBUG
+        printf("   pk doubt? mode %d miss %.3g decay %.3g %.3g\n", i, flt_abs2(flt_sub(zt[i], pred[i])) / (0.09 * sep), dc, dt);
+#endif
         if (flt_abs2(flt_sub(zt[i], pred[i])) > 0.09 * sep) return 1;
         if ((dc < 0.0) != (dt < 0.0)) continue;         /* bracketed */
         if (!zp) {
@@ -2399,7 +2417,7 @@ static int flt_pk_refine_k(const flt_pkmodel *m, const flt_opts *r, double uc, d
                            flt_cross *x, int *found)
 {
     const flt_kmodel *km = m->km;
-    flutter_complex Y0[FLTI_NMAX], Y1[FLTI_NMAX], ws[FLTI_NMAX];
+    flutter_complex Y0[FLTI_NMAX], Y1[FLTI_NMAX], dY0[FLTI_NMAX], dY1[FLTI_NMAX], ws[2 * FLTI_NMAX];
     flt_keng e;
     flt_sink w;
     flt_kbr br;
@@ -2407,29 +2425,33 @@ static int flt_pk_refine_k(const flt_pkmodel *m, const flt_opts *r, double uc, d
     int st, i, i0 = -1, i1 = -1;
     *found = 0;
     if (!km || !(kc > 0.0) || !(kt > 0.0) || kc == kt) return FLUTTER_OK;
-    if ((st = km->roots(km->model, kc, Y0, 0)) != FLUTTER_OK) return st;
-    if ((st = km->roots(km->model, kt, Y1, 0)) != FLUTTER_OK) return st;
+    if ((st = km->roots(km->model, kc, Y0, km->deriv ? dY0 : 0)) != FLUTTER_OK) return st;
+    if ((st = km->roots(km->model, kt, Y1, km->deriv ? dY1 : 0)) != FLUTTER_OK) return st;
     for (i = 0; i < km->n; ++i) {
         double d0 = FLUTTER_FABS(Y0[i].re - 1.0 / (uc * uc)), d1 = FLUTTER_FABS(Y1[i].re - 1.0 / (ut * ut));
         if (flt_z_valid(Y0[i]) && d0 < best0) { best0 = d0; i0 = i; }
         if (flt_z_valid(Y1[i]) && d1 < best1) { best1 = d1; i1 = i; }
     }
     if (i0 < 0 || i1 < 0) return FLUTTER_OK;
-    {
-        /* an engine whose every slot is the one buffer ws (stride 0), for
-           the bracket's roots, without derivatives */
-        flt_kmodel k1 = *km;
-        k1.deriv = 0;
-        flt_sink_init(&w);
-        e.m = &k1; e.r = r; e.w = &w; e.ws = ws; e.stride = 0;
-        f0 = flt_kf(&e, Y0[i0]);
-        f1 = flt_kf(&e, Y1[i1]);
-        if ((f0 < 0.0) == (f1 < 0.0)) return FLUTTER_OK;
-        flt_kbr_init(&br, &e, kc, Y0[i0], Y0[i0], kt, Y1[i1], Y1[i1]);
-        if ((st = flt_brent(flt_kbr_f, &br, kc, kt, f0, f1, r->tol, r->max_iter, &kr)) != FLUTTER_OK) return st;
-        if (kr != br.kY && (st = flt_kbr_root(&br, kr)) != FLUTTER_OK) return st;
-        if (!flt_z_valid(br.Y) || !flt_is_root(flt_kf(&e, br.Y), f0, f1)) return FLUTTER_OK;
+    /* an engine whose every slot is the one buffer ws (stride 0): roots at
+       ws, derivatives at ws + n */
+    flt_sink_init(&w);
+    e.m = km; e.r = r; e.w = &w; e.ws = ws; e.stride = 0;
+    f0 = flt_kf(&e, Y0[i0]);
+    f1 = flt_kf(&e, Y1[i1]);
+    if ((f0 < 0.0) == (f1 < 0.0)) return FLUTTER_OK;
+    if (!km->deriv) { dY0[i0] = Y0[i0]; dY1[i1] = Y1[i1]; }
+    flt_kbr_init(&br, &e, kc, Y0[i0], dY0[i0], kt, Y1[i1], dY1[i1]);
+    if (km->deriv) {
+        double d0 = (dY0[i0].im * Y0[i0].re - Y0[i0].im * dY0[i0].re) / (Y0[i0].re * Y0[i0].re);
+        double d1 = (dY1[i1].im * Y1[i1].re - Y1[i1].im * dY1[i1].re) / (Y1[i1].re * Y1[i1].re);
+        st = flt_knewton(&br, kc, f0, d0, kt, f1, d1, r->tol, r->max_iter, &kr);
+    } else {
+        st = flt_brent(flt_kbr_f, &br, kc, kt, f0, f1, r->tol, r->max_iter, &kr);
     }
+    if (st != FLUTTER_OK) return st;
+    if (kr != br.kY && (st = flt_kbr_root(&br, kr)) != FLUTTER_OK) return st;
+    if (!flt_z_valid(br.Y) || !flt_is_root(flt_kf(&e, br.Y), f0, f1)) return FLUTTER_OK;
     V = 1.0 / FLUTTER_SQRT(br.Y.re);
     if (!(V >= lo * (1.0 - 1e-9)) || !(V <= hi * (1.0 + 1e-9))) return FLUTTER_OK;
     x->speed = V;
@@ -2477,7 +2499,10 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
             /* start from the extrapolated root: two or three iterations fewer */
             g[i] = pred[i].im < 0.0 ? zc[i] : pred[i];
         }
-        if ((st = flt_pk_trial(m, r, ut, g, zt, it, &shared)) != FLUTTER_OK) return st;
+#ifdef FLT_DEBUG
+        printf(" trial u %.6f (step %d)\n", ut, jt - jc);
+#endif
+        if ((st = flt_pk_trial(m, r, ut, g, 1, zt, it, &shared)) != FLUTTER_OK) return st;
         if (m->vec && !shared) {
             for (i = 0; i < n; ++i)
                 if ((st = m->vec(m->model, ut, zt[i].im / ut, flt_scale(zt[i], 1.0 / ut), &vt[i * n])) != FLUTTER_OK)
@@ -2551,7 +2576,7 @@ static int flt_pk_follow(const flt_pkmodel *m, const flt_opts *r, double u0, con
 {
     flutter_complex zm[FLTI_NMAX];
     int shared, st, i, q, n = m->n, doubt = 0;
-    if ((st = flt_pk_trial(m, r, u1, z0, z1, it, &shared)) != FLUTTER_OK) return st;
+    if ((st = flt_pk_trial(m, r, u1, z0, 0, z1, it, &shared)) != FLUTTER_OK) return st;
     doubt = shared;
     for (i = 0; i < n && !doubt; ++i) {
         double sep = HUGE_VAL;
@@ -3502,7 +3527,6 @@ static int flt_sec_pk_setup(const flutter_section *s, const flutter_options *o, 
     if (st != FLUTTER_OK) return st;
     flt_natural_freqs(&x->c, x->om);
     flt_sec_kmodel(&x->c, &x->km);
-    x->km.deriv = 0;
     x->pm.model = &x->c;
     x->pm.roots = flt_sec_pkroots;
     x->pm.vec = 0;
