@@ -1293,20 +1293,6 @@ static void flt_nullvec(int n, flutter_complex *B, flutter_complex *v)
     }
 }
 
-/* Modal assurance criterion |u^H v|^2 / (|u|^2 |v|^2). */
-static double flt_mac(int n, const flutter_complex *u, const flutter_complex *v)
-{
-    flutter_complex d = flt_c(0.0, 0.0);
-    double uu = 0.0, vv = 0.0;
-    int i;
-    for (i = 0; i < n; ++i) {
-        d = flt_add(d, flt_mul(flt_conj(u[i]), v[i]));
-        uu += u[i].re * u[i].re + u[i].im * u[i].im;
-        vv += v[i].re * v[i].re + v[i].im * v[i].im;
-    }
-    return uu > 0.0 && vv > 0.0 ? (d.re * d.re + d.im * d.im) / (uu * vv) : 0.0;
-}
-
 /* ------------------------------------------------------------------------ */
 /* Shared numerics: Brent, the grids, the crossing collector                */
 /* ------------------------------------------------------------------------ */
@@ -2095,11 +2081,18 @@ static int flt_k_table(const flt_kmodel *m, const flt_opts *r, flutter_complex *
    every model. */
 typedef int (*flt_pkroots_fn)(const void *model, double u, double k, flutter_complex *p);
 typedef int (*flt_pkvec_fn)(const void *model, double u, double k, flutter_complex p, flutter_complex *v);
+typedef int (*flt_pknear_fn)(const void *model, double u, double k, flutter_complex *p, flutter_complex *v);
+
+/* Mode shapes kept for the MAC check: single precision is plenty for a
+   correlation and halves the two n x n sets the sweep holds. */
+typedef struct flt_fvec { float re, im; } flt_fvec;
 
 typedef struct flt_pkmodel {
     const void *model;
     flt_pkroots_fn roots;
     flt_pkvec_fn vec;       /* NULL: continuity of the roots alone */
+    flt_pknear_fn near;     /* the one root nearest *p and its shape from the start shape v (inverse
+                               iteration), or NULL; ENOCONV sends the caller to roots */
     int n;
     double uref;            /* the sweep's speed unit: u = V uref */
     double kfloor;          /* the aerodynamics' lowest k */
@@ -2145,14 +2138,30 @@ typedef struct flt_pkctx {
     int rank, navoid, evals;
     const flutter_complex *avoid;
     flutter_complex guess, p;
+    flutter_complex *vec;   /* the mode's shape, or NULL */
+    int vec_ok;             /* vec belongs to p */
 } flt_pkctx;
 
-/* The mode's root at k (stored in c->p). */
+/* The mode's root at k (stored in c->p): by the model's targeted inverse
+   iteration where the mode has a shape to start from, else from all n roots. */
 static int flt_pk_at(flt_pkctx *c, double k, flutter_complex cur)
 {
     flutter_complex roots[FLTI_NMAX];
     double kq = k < c->m->kfloor ? c->m->kfloor : k;
-    int st = c->m->roots(c->m->model, c->u, kq, roots), i;
+    int st, i;
+    if (c->vec && c->m->near && c->rank < 0 && c->navoid == 0) {
+        flutter_complex pn = cur;
+        st = c->m->near(c->m->model, c->u, kq, &pn, c->vec);
+        ++c->evals;
+        if (st == FLUTTER_OK && flt_cfinite(pn)) {
+            c->p = pn;
+            c->vec_ok = 1;
+            return FLUTTER_OK;
+        }
+        if (st != FLUTTER_ENOCONV) return st;
+    }
+    c->vec_ok = 0;
+    st = c->m->roots(c->m->model, c->u, kq, roots);
     ++c->evals;
     if (st != FLUTTER_OK) return st;
     i = flt_pk_pick(c->m->n, roots, c->rank, cur, c->avoid, c->navoid);
@@ -2195,14 +2204,22 @@ static double flt_pk_next_k(int it, double k, double kn, double kfloor, double *
    rank, or (rank < 0) the root nearest the last iterate that no mode in
    avoid holds. At most max_iter root evaluations: half for secant steps,
    the rest for a bracketed zero of Im p(k) - k where the secant stalls. */
+static int flt_pk_shape(flt_pkctx *c, double k, flutter_complex p)
+{
+    if (!c->vec || c->vec_ok || !c->m->vec) return FLUTTER_OK;
+    return c->m->vec(c->m->model, c->u, k < c->m->kfloor ? c->m->kfloor : k, p, c->vec);
+}
+
 static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int rank, flutter_complex p0,
-                       const flutter_complex *avoid, int navoid, flutter_complex *p, int *iterations)
+                       const flutter_complex *avoid, int navoid, flutter_complex *vec, flutter_complex *p,
+                       int *iterations)
 {
     flt_pkctx c;
     flutter_complex cur = p0;
     double k = p0.im > 0.0 ? p0.im : 0.0, kprev = 0.0, hprev = 0.0;
     int it, st, cap = r->max_iter / 2 > 0 ? r->max_iter / 2 : 1;
     c.m = m; c.u = u; c.rank = rank; c.avoid = avoid; c.navoid = navoid; c.evals = 0; c.guess = p0;
+    c.vec = vec; c.vec_ok = 0;
     for (it = 1; it <= cap; ++it) {
         double kn;
         int to_floor;
@@ -2213,7 +2230,7 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int ra
             || (k <= m->kfloor && kn <= m->kfloor)) {
             *p = k <= m->kfloor && kn <= m->kfloor ? flt_c(cur.re, 0.0) : cur;
             if (iterations) *iterations = it;
-            return FLUTTER_OK;
+            return flt_pk_shape(&c, k, cur);
         }
         k = flt_pk_next_k(it, k, kn, m->kfloor, &kprev, &hprev, &to_floor);
         if (to_floor && kn <= 1e-3 * flt_abs(cur) && it < r->max_iter) {
@@ -2226,7 +2243,7 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int ra
             if (FLUTTER_FABS(c.p.im) <= 1e-3 * flt_abs(c.p)) {
                 *p = flt_c(c.p.re, 0.0);
                 if (iterations) *iterations = it + 1;
-                return FLUTTER_OK;
+                return flt_pk_shape(&c, m->kfloor, c.p);
             }
         }
     }
@@ -2242,6 +2259,7 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int ra
         int j, best = NGRID, brent_cap = r->max_iter - cap - (NGRID + 1), used = c.evals;
         if (brent_cap < 1) return FLUTTER_ENOCONV;
         c.rank = rank >= 0 ? rank : -1;
+        c.vec = 0;   /* from a fixed guess, not a shape: all roots */
         for (j = 0; j < NGRID; ++j) {
             double kk = k0 * FLUTTER_POW(10.0, -3.0 + (double)j / 6.0), hk;
             if ((st = flt_pk_h(&c, kk, &hk)) != FLUTTER_OK) return st;
@@ -2258,7 +2276,9 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int ra
         if ((st = flt_pk_h(&c, kr, &hl)) != FLUTTER_OK) return st;
         *p = c.p;
         if (iterations) *iterations = cap + c.evals - used;
-        return FLUTTER_OK;
+        c.vec = vec;
+        c.vec_ok = 0;
+        return flt_pk_shape(&c, kr, c.p);
     }
 }
 
@@ -2268,33 +2288,57 @@ static int flt_pk_same(flutter_complex a, flutter_complex b)
     return flt_abs(flt_sub(a, b)) <= 1e-7 * (flt_abs(a) + flt_abs(b));
 }
 
-/* Every mode at speed u from its guess g[i] (as s = u p): the mode that came
-   from farther gives a shared root up and takes the nearest other. z[i] =
-   u p on return; *shared if two modes still hold one root. loosely: to
-   1e-8 in k but where a decay is near zero or two modes near one root
-   (a sweep point), else to the tolerance (a table row). */
-static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const flutter_complex *g, int loosely,
-                        flutter_complex *z, int *it, int *shared)
+/* Every mode at speed u from its guess g[i] (as s = u p) and, with shapes,
+   its shape vc[i] at the last speed (into vt[i]): the mode that came from
+   farther gives a shared root up and takes the nearest other. z[i] = u p on
+   return; *shared if two modes still hold one root. loosely: to 1e-8 in k
+   but where a decay is near zero or two modes near one root (a sweep
+   point), else to the tolerance (a table row). */
+static void flt_fvec_get(int n, const flt_fvec *f, flutter_complex *v)
 {
-    flutter_complex p, others[FLTI_NMAX];
+    int i;
+    for (i = 0; i < n; ++i) v[i] = flt_c((double)f[i].re, (double)f[i].im);
+}
+
+static void flt_fvec_put(int n, const flutter_complex *v, flt_fvec *f)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        f[i].re = (float)v[i].re;
+        f[i].im = (float)v[i].im;
+    }
+}
+
+static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const flutter_complex *g, int loosely,
+                        const flt_fvec *vc, flt_fvec *vt, flutter_complex *z, int *it, int *shared)
+{
+    flutter_complex p, others[FLTI_NMAX], v[FLTI_NMAX], *pv = vc ? v : 0;
     flt_opts loose = *r;
     int n = m->n, i, q, st, pass;
     *shared = 0;
-    /* every mode first to 1e-8 in k (a sweep point needs no more), then to
-       the tolerance where it decides something: a decay near zero, or two
-       modes near one root */
     if (loosely && loose.tol < 1e-8) loose.tol = 1e-8;
     for (i = 0; i < n; ++i) {
-        if ((st = flt_pk_mode(m, &loose, u, -1, flt_scale(g[i], 1.0 / u), 0, 0, &p, &it[i])) != FLUTTER_OK) return st;
+        int close;
+        if (vc) flt_fvec_get(n, &vc[i * n], v);
+        st = flt_pk_mode(m, &loose, u, -1, flt_scale(g[i], 1.0 / u), 0, 0, pv, &p, &it[i]);
+        if (st != FLUTTER_OK) return st;
         z[i] = flt_scale(p, u);
+        close = loose.tol > r->tol && FLUTTER_FABS(z[i].re) <= 1e-5 * flt_abs(z[i]);
+        if (close) {
+            if ((st = flt_pk_mode(m, r, u, -1, p, 0, 0, pv, &p, &it[i])) != FLUTTER_OK) return st;
+            z[i] = flt_scale(p, u);
+        }
+        if (vc) flt_fvec_put(n, v, &vt[i * n]);
     }
     for (i = 0; i < n && loose.tol > r->tol; ++i) {
-        int close = FLUTTER_FABS(z[i].re) <= 1e-5 * flt_abs(z[i]);
+        int close = 0;
         for (q = 0; q < n && !close; ++q)
             close = q != i && flt_abs(flt_sub(z[i], z[q])) <= 1e-4 * (flt_abs(z[i]) + flt_abs(z[q]));
         if (!close) continue;
-        if ((st = flt_pk_mode(m, r, u, -1, flt_scale(z[i], 1.0 / u), 0, 0, &p, &it[i])) != FLUTTER_OK) return st;
+        if (vc) flt_fvec_get(n, &vt[i * n], v);
+        if ((st = flt_pk_mode(m, r, u, -1, flt_scale(z[i], 1.0 / u), 0, 0, pv, &p, &it[i])) != FLUTTER_OK) return st;
         z[i] = flt_scale(p, u);
+        if (vc) flt_fvec_put(n, v, &vt[i * n]);
     }
     for (pass = 0; pass < 2; ++pass) {
         int again = 0;
@@ -2305,10 +2349,11 @@ static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const
                 lose = flt_abs(flt_sub(g[i], z[i])) >= flt_abs(flt_sub(g[q], z[q])) ? i : q;
                 for (e = 0; e < n; ++e)
                     if (e != lose) others[no++] = flt_scale(z[e], 1.0 / u);
-                st = flt_pk_mode(m, r, u, -1, flt_scale(g[lose], 1.0 / u), others, no, &p, &it[lose]);
+                st = flt_pk_mode(m, r, u, -1, flt_scale(g[lose], 1.0 / u), others, no, pv, &p, &it[lose]);
                 if (st == FLUTTER_ENOCONV) { *shared = 1; continue; }
                 if (st != FLUTTER_OK) return st;
                 z[lose] = flt_scale(p, u);
+                if (vc) flt_fvec_put(n, v, &vt[lose * n]);
                 again = 1;
             }
         if (!again) break;
@@ -2361,27 +2406,42 @@ static int flt_pk_doubtful(int n, const flutter_complex *zp, double up, const fl
     return 0;
 }
 
+/* Modal assurance criterion |u^H v|^2 / (|u|^2 |v|^2) of two kept shapes. */
+static double flt_fmac(int n, const flt_fvec *u, const flt_fvec *v)
+{
+    double dr = 0.0, di = 0.0, uu = 0.0, vv = 0.0;
+    int i;
+    for (i = 0; i < n; ++i) {
+        double ur = (double)u[i].re, ui = (double)u[i].im, vr = (double)v[i].re, vi = (double)v[i].im;
+        dr += ur * vr + ui * vi;
+        di += ur * vi - ui * vr;
+        uu += ur * ur + ui * ui;
+        vv += vr * vr + vi * vi;
+    }
+    return uu > 0.0 && vv > 0.0 ? (dr * dr + di * di) / (uu * vv) : 0.0;
+}
+
 /* The MAC check: relabel where another mode's new shape correlates clearly
    better with this mode's last shape. vc, vt: n shapes of n entries. */
-static void flt_pk_mac(int n, const flutter_complex *vc, flutter_complex *zt, flutter_complex *vt)
+static void flt_pk_mac(int n, const flt_fvec *vc, flutter_complex *zt, flt_fvec *vt)
 {
     int i, q, e;
     for (i = 0; i < n; ++i) {
-        double self = flt_mac(n, &vc[i * n], &vt[i * n]);
+        double self = flt_fmac(n, &vc[i * n], &vt[i * n]);
         for (q = i + 1; q < n; ++q) {
-            double cross1 = flt_mac(n, &vc[i * n], &vt[q * n]);
-            double cross2 = flt_mac(n, &vc[q * n], &vt[i * n]);
-            double other = flt_mac(n, &vc[q * n], &vt[q * n]);
+            double cross1 = flt_fmac(n, &vc[i * n], &vt[q * n]);
+            double cross2 = flt_fmac(n, &vc[q * n], &vt[i * n]);
+            double other = flt_fmac(n, &vc[q * n], &vt[q * n]);
             if (cross1 + cross2 > self + other + 0.5) {
                 flutter_complex t = zt[i];
                 zt[i] = zt[q];
                 zt[q] = t;
                 for (e = 0; e < n; ++e) {
-                    t = vt[i * n + e];
+                    flt_fvec tv = vt[i * n + e];
                     vt[i * n + e] = vt[q * n + e];
-                    vt[q * n + e] = t;
+                    vt[q * n + e] = tv;
                 }
-                self = flt_mac(n, &vc[i * n], &vt[i * n]);
+                self = flt_fmac(n, &vc[i * n], &vt[i * n]);
             }
         }
     }
@@ -2401,7 +2461,7 @@ static int flt_pkbr_decay(void *user, double u, double *fx)
     flt_pkbr *b = (flt_pkbr *)user;
     double t = (u - b->u0) / (b->u1 - b->u0);
     flutter_complex zg = flt_add(b->z0, flt_scale(flt_sub(b->z1, b->z0), t));
-    int it, st = flt_pk_mode(b->m, b->r, u, -1, flt_scale(zg, 1.0 / u), 0, 0, &b->p, &it);
+    int it, st = flt_pk_mode(b->m, b->r, u, -1, flt_scale(zg, 1.0 / u), 0, 0, 0, &b->p, &it);
     if (st != FLUTTER_OK) return st;
     *fx = u * b->p.re;
     return FLUTTER_OK;
@@ -2474,23 +2534,23 @@ static int flt_pk_refine_k(const flt_pkmodel *m, const flt_opts *r, double uc, d
    none), where the sweep stops. The method (want_all 0) stops at the first
    onset; vc, vt hold n x n shapes for the MAC check when the model has
    them. */
-static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, int want_all,
-                        flutter_complex *vc, flutter_complex *vt, double *lost)
+static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, int want_all, flt_fvec *vc,
+                        flt_fvec *vt, double *lost)
 {
     flutter_complex zc[FLTI_NMAX], zt[FLTI_NMAX], zp[FLTI_NMAX], pred[FLTI_NMAX], g[FLTI_NMAX], p;
     double uc = r->v_min * m->uref, up = 0.0;
     int n = m->n, i, st, it[FLTI_NMAX], jc = 0, jp = -1, step = FLTI_COARSE, shared;
     *lost = HUGE_VAL;
+    if (!m->vec) vc = vt = 0;
     for (i = 0; i < n; ++i) {
-        if ((st = flt_pk_mode(m, r, uc, i, flt_c(0.0, m->wn[i] / uc), 0, 0, &p, &it[i])) != FLUTTER_OK) return st;
+        flutter_complex v[FLTI_NMAX];
+        st = flt_pk_mode(m, r, uc, i, flt_c(0.0, m->wn[i] / uc), 0, 0, vc ? v : 0, &p, &it[i]);
+        if (st != FLUTTER_OK) return st;
+        if (vc) flt_fvec_put(n, v, &vc[i * n]);
         zc[i] = flt_scale(p, uc);
         if (zc[i].re > 0.0) w->unstable_start = 1;
     }
     if (w->unstable_start && !want_all) return FLUTTER_OK;
-    if (m->vec)
-        for (i = 0; i < n; ++i)
-            if ((st = m->vec(m->model, uc, zc[i].im / uc, flt_scale(zc[i], 1.0 / uc), &vc[i * n])) != FLUTTER_OK)
-                return st;
     while (jc < r->v_points) {
         int jt = jc + step < r->v_points ? jc + step : r->v_points;
         double ut = flt_sweep_v(r, jt) * m->uref;
@@ -2502,13 +2562,8 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
 #ifdef FLT_DEBUG
         printf(" trial u %.6f (step %d)\n", ut, jt - jc);
 #endif
-        if ((st = flt_pk_trial(m, r, ut, g, 1, zt, it, &shared)) != FLUTTER_OK) return st;
-        if (m->vec && !shared) {
-            for (i = 0; i < n; ++i)
-                if ((st = m->vec(m->model, ut, zt[i].im / ut, flt_scale(zt[i], 1.0 / ut), &vt[i * n])) != FLUTTER_OK)
-                    return st;
-            flt_pk_mac(n, vc, zt, vt);
-        }
+        if ((st = flt_pk_trial(m, r, ut, g, 1, vc, vt, zt, it, &shared)) != FLUTTER_OK) return st;
+        if (vc && !shared) flt_pk_mac(n, vc, zt, vt);
         if (jt - jc > 1 && flt_pk_doubtful(n, jp >= 0 ? zp : 0, up, zc, uc, zt, ut, pred, shared)) {
             step = (jt - jc) / 2;
             continue;
@@ -2550,8 +2605,8 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
             zp[i] = zc[i];
             zc[i] = zt[i];
         }
-        if (m->vec) {
-            flutter_complex *t = vc;
+        if (vc) {
+            flt_fvec *t = vc;
             vc = vt;
             vt = t;
         }
@@ -2576,7 +2631,7 @@ static int flt_pk_follow(const flt_pkmodel *m, const flt_opts *r, double u0, con
 {
     flutter_complex zm[FLTI_NMAX];
     int shared, st, i, q, n = m->n, doubt = 0;
-    if ((st = flt_pk_trial(m, r, u1, z0, 0, z1, it, &shared)) != FLUTTER_OK) return st;
+    if ((st = flt_pk_trial(m, r, u1, z0, 0, 0, 0, z1, it, &shared)) != FLUTTER_OK) return st;
     doubt = shared;
     for (i = 0; i < n && !doubt; ++i) {
         double sep = HUGE_VAL;
@@ -3530,6 +3585,7 @@ static int flt_sec_pk_setup(const flutter_section *s, const flutter_options *o, 
     x->pm.model = &x->c;
     x->pm.roots = flt_sec_pkroots;
     x->pm.vec = 0;
+    x->pm.near = 0;
     x->pm.n = 2;
     x->pm.uref = 1.0;
     x->pm.kfloor = FLTI_K_FLOOR;
@@ -3556,13 +3612,13 @@ FLUTTER_DEF int flutter_pk(const flutter_section *s, double speed, const flutter
     if (!modes || !flt_speed_ok(speed)) return FLUTTER_EINVAL;
     if ((st = flt_sec_pk_setup(s, o, &x)) != FLUTTER_OK) return st;
     for (i = 0; i < 2; ++i) {
-        st = flt_pk_mode(&x.pm, &x.r, speed, i, flt_c(0.0, x.om[i] / speed), 0, 0, &p[i], &it[i]);
+        st = flt_pk_mode(&x.pm, &x.r, speed, i, flt_c(0.0, x.om[i] / speed), 0, 0, 0, &p[i], &it[i]);
         if (st != FLUTTER_OK) return st;
     }
     if (flt_pk_same(p[0], p[1])) {
         /* both ranks met on one fixed point: the higher-rank mode takes
            another */
-        st = flt_pk_mode(&x.pm, &x.r, speed, -1, flt_c(0.0, x.om[1] / speed), &p[0], 1, &p[1], &it[1]);
+        st = flt_pk_mode(&x.pm, &x.r, speed, -1, flt_c(0.0, x.om[1] / speed), &p[0], 1, 0, &p[1], &it[1]);
         if (st != FLUTTER_OK) return st;
     }
     i = p[0].im > p[1].im;   /* sort by frequency */
@@ -3700,20 +3756,15 @@ FLUTTER_DEF int flutter_pk_table(const flutter_section *s, const flutter_options
 /* Modal systems: checks, Q(k) by callback or table                         */
 /* ------------------------------------------------------------------------ */
 
-/* A checked modal system: one LU (of Kc for the K-method, of M for p-k,
-   whichever the solver needs: one n x n complex copy, not three) and the
-   wind-off natural frequencies. Kc = diag(1 + i g) K is formed where used. */
+/* A checked modal system: the matrices stay the caller's; Kc = diag(1 +
+   i g) K and any factorisation are formed where used, so a solver's frame
+   holds no n x n copy it does not need. */
 typedef struct flt_modal {
     const flutter_modal *m;
     const flt_opts *r;
     int n;
-    flutter_complex LU[FLTI_NMAX * FLTI_NMAX];
-    int piv[FLTI_NMAX];
     double wn[FLTI_NMAX];   /* wind-off natural frequencies, rising */
 } flt_modal;
-
-#define FLTI_LU_KC 0
-#define FLTI_LU_M 1
 
 static flutter_complex flt_modal_kc(const flt_modal *c, int i, int j)
 {
@@ -3722,16 +3773,22 @@ static flutter_complex flt_modal_kc(const flt_modal *c, int i, int j)
     return flt_c(kij, gi * kij);
 }
 
+/* The LU of M into LU, piv. */
+static int flt_modal_mlu(const flt_modal *c, flutter_complex *LU, int *piv)
+{
+    int i;
+    for (i = 0; i < c->n * c->n; ++i) LU[i] = flt_c(c->m->mass[i], 0.0);
+    return flt_lu(c->n, LU, piv) ? FLUTTER_OK : FLUTTER_EINVAL;
+}
+
 /* Natural frequencies: eigenvalues of M^{-1} K, in a frame of their own. */
 static int flt_modal_wn(flt_modal *c)
 {
-    flutter_complex A[FLTI_NMAX * FLTI_NMAX], lam[FLTI_NMAX];
-    const flutter_modal *m = c->m;
-    int n = c->n, i, j, st;
-    for (i = 0; i < n * n; ++i) c->LU[i] = flt_c(m->mass[i], 0.0);
-    if (!flt_lu(n, c->LU, c->piv)) return FLUTTER_EINVAL;
-    for (i = 0; i < n * n; ++i) A[i] = flt_c(m->stiffness[i], 0.0);
-    flt_lu_solve_matrix(n, c->LU, c->piv, A);
+    flutter_complex A[FLTI_NMAX * FLTI_NMAX], LU[FLTI_NMAX * FLTI_NMAX], lam[FLTI_NMAX];
+    int piv[FLTI_NMAX], n = c->n, i, j, st;
+    if ((st = flt_modal_mlu(c, LU, piv)) != FLUTTER_OK) return st;
+    for (i = 0; i < n * n; ++i) A[i] = flt_c(c->m->stiffness[i], 0.0);
+    flt_lu_solve_matrix(n, LU, piv, A);
     if ((st = flt_eig(n, A, lam)) != FLUTTER_OK) return st;
     for (i = 0; i < n; ++i) c->wn[i] = FLUTTER_SQRT(lam[i].re > 0.0 ? lam[i].re : 0.0);
     for (i = 1; i < n; ++i) {
@@ -3742,9 +3799,9 @@ static int flt_modal_wn(flt_modal *c)
     return c->wn[0] > 0.0 ? FLUTTER_OK : FLUTTER_EINVAL;
 }
 
-static int flt_modal_check(const flutter_modal *m, const flt_opts *r, int which, flt_modal *c)
+static int flt_modal_check(const flutter_modal *m, const flt_opts *r, flt_modal *c)
 {
-    int n, i, j, st;
+    int n, i, j;
     if (!m || m->n < 1 || m->n > FLTI_NMAX || !m->mass || !m->stiffness) return FLUTTER_EINVAL;
     n = m->n;
     if (!flt_finite(m->b) || !(m->b > 0.0) || !flt_finite(m->rho) || !(m->rho > 0.0) || !flt_finite(m->mach)
@@ -3769,14 +3826,7 @@ static int flt_modal_check(const flutter_modal *m, const flt_opts *r, int which,
     c->m = m;
     c->r = r;
     c->n = n;
-    if ((st = flt_modal_wn(c)) != FLUTTER_OK) return st;
-    if (which == FLTI_LU_KC) {
-        for (i = 0; i < n; ++i)
-            for (j = 0; j < n; ++j) c->LU[i * n + j] = flt_modal_kc(c, i, j);
-        if (!flt_lu(n, c->LU, c->piv)) return FLUTTER_EINVAL;
-    }
-    /* FLTI_LU_M: flt_modal_wn left the LU of M */
-    return FLUTTER_OK;
+    return flt_modal_wn(c);
 }
 
 /* Interpolation weights on the table's knots at k: linear, or the natural
@@ -3858,7 +3908,7 @@ FLUTTER_DEF int flutter_modal_aero(const flutter_modal *m, double k, flutter_com
     int st;
     if (!Q || !flt_finite(k) || !(k >= 0.0)) return FLUTTER_EINVAL;
     if ((st = flt_resolve_options(0, &r)) != FLUTTER_OK) return st;
-    if ((st = flt_modal_check(m, &r, FLTI_LU_M, &c)) != FLUTTER_OK) return st;
+    if ((st = flt_modal_check(m, &r, &c)) != FLUTTER_OK) return st;
     return flt_modal_Q(m, k, Q);
 }
 
@@ -3903,11 +3953,11 @@ static void flt_modal_kmodel(const flt_modal *c, flt_kmodel *km)
     km->fscale = 1.0 / c->m->b;   /* omega = U k / b */
 }
 
-static int flt_modal_setup(const flutter_modal *m, const flutter_options *o, int which, flt_opts *r, flt_modal *c)
+static int flt_modal_setup(const flutter_modal *m, const flutter_options *o, flt_opts *r, flt_modal *c)
 {
     int st = flt_resolve_options(o, r);
     if (st != FLUTTER_OK) return st;
-    return flt_modal_check(m, r, which, c);
+    return flt_modal_check(m, r, c);
 }
 
 static int flt_modal_k_solve(const flutter_modal *m, const flutter_options *o, flt_sink *w)
@@ -3916,7 +3966,7 @@ static int flt_modal_k_solve(const flutter_modal *m, const flutter_options *o, f
     flt_modal c;
     flt_kmodel km;
     flutter_complex ws[FLTI_KSLOTS * FLTI_NMAX];
-    int st = flt_modal_setup(m, o, FLTI_LU_M, &r, &c);
+    int st = flt_modal_setup(m, o, &r, &c);
     if (st != FLUTTER_OK) return st;
     flt_modal_kmodel(&c, &km);
     return flt_k_solve(&km, &r, w, ws);
@@ -3983,7 +4033,7 @@ FLUTTER_DEF int flutter_modal_vg_table(const flutter_modal *m, const flutter_opt
     flutter_complex ws[FLTI_KSLOTS * FLTI_NMAX];
     int st;
     if (!count || capacity < 0 || (!rows && capacity > 0)) return FLUTTER_EINVAL;
-    if ((st = flt_modal_setup(m, o, FLTI_LU_M, &r, &c)) != FLUTTER_OK) return st;
+    if ((st = flt_modal_setup(m, o, &r, &c)) != FLUTTER_OK) return st;
     *count = r.k_points + 1;
     if (!rows) return FLUTTER_OK;
     if (capacity < r.k_points + 1) return FLUTTER_ESIZE;
@@ -3998,26 +4048,28 @@ FLUTTER_DEF int flutter_modal_vg_table(const flutter_modal *m, const flutter_opt
 /* Modal p-k: [s^2 M + Kc - q Q(k)] eta = 0, k = b Im(s) / U                */
 /* ------------------------------------------------------------------------ */
 
-/* D = M^{-1}(q Q(k) - Kc), whose eigenvalues are s^2. */
-static int flt_modal_D(const flt_modal *c, double U, double k, flutter_complex *D)
+/* D = M^{-1}(q Q(k) - Kc), whose eigenvalues are s^2 (LU holds M's factor
+   on entry, is work space). */
+static int flt_modal_D(const flt_modal *c, double U, double k, flutter_complex *D, flutter_complex *LU)
 {
     const flutter_modal *m = c->m;
     double q = 0.5 * m->rho * U * U;
-    int n = c->n, i, j, st;
+    int n = c->n, i, j, st, piv[FLTI_NMAX];
     if ((st = flt_modal_Q(m, k, D)) != FLUTTER_OK) return st;
     for (i = 0; i < n; ++i)
         for (j = 0; j < n; ++j) D[i * n + j] = flt_sub(flt_scale(D[i * n + j], q), flt_modal_kc(c, i, j));
-    flt_lu_solve_matrix(n, c->LU, c->piv, D);
+    if ((st = flt_modal_mlu(c, LU, piv)) != FLUTTER_OK) return st;
+    flt_lu_solve_matrix(n, LU, piv, D);
     return FLUTTER_OK;
 }
 
-/* The modal p-k model: the roots p = s b / U (Im s >= 0). */
+/* The modal p-k model: all roots p = s b / U (Im s >= 0) by QR. */
 static int flt_modal_pkroots(const void *model, double U, double k, flutter_complex *p)
 {
     const flt_modal *c = (const flt_modal *)model;
-    flutter_complex D[FLTI_NMAX * FLTI_NMAX];
+    flutter_complex D[FLTI_NMAX * FLTI_NMAX], LU[FLTI_NMAX * FLTI_NMAX];
     double f = c->m->b / U;
-    int i, st = flt_modal_D(c, U, k, D);
+    int i, st = flt_modal_D(c, U, k, D, LU);
     if (st != FLUTTER_OK) return st;
     if ((st = flt_eig(c->n, D, p)) != FLUTTER_OK) return st;
     for (i = 0; i < c->n; ++i) {
@@ -4032,11 +4084,71 @@ static int flt_modal_pkroots(const void *model, double U, double k, flutter_comp
 static int flt_modal_pkvec(const void *model, double U, double k, flutter_complex p, flutter_complex *v)
 {
     const flt_modal *c = (const flt_modal *)model;
-    flutter_complex D[FLTI_NMAX * FLTI_NMAX], s = flt_scale(p, U / c->m->b), s2 = flt_mul(s, s);
-    int i, st = flt_modal_D(c, U, k, D);
+    flutter_complex D[FLTI_NMAX * FLTI_NMAX], LU[FLTI_NMAX * FLTI_NMAX], s = flt_scale(p, U / c->m->b), s2 = flt_mul(s, s);
+    int i, st = flt_modal_D(c, U, k, D, LU);
     if (st != FLUTTER_OK) return st;
     for (i = 0; i < c->n; ++i) D[i * c->n + i] = flt_sub(D[i * c->n + i], s2);
     flt_nullvec(c->n, D, v);
+    return FLUTTER_OK;
+}
+
+/* One root by Rayleigh quotient iteration on the pencil (A, M),
+   A = q Q(k) - Kc, A x = s^2 M x: from the shift s^2 of the guess *p and the
+   shape v, w = (A - sigma M)^{-1} M v gives s^2 = sigma + 1 / (v^H w) and the
+   next v = w / |w|; converged when the update is below 1e-14. n^3/3 per
+   step, where QR of the whole problem costs about 10 n^3, and it stays on
+   the mode it starts from. ENOCONV (the caller then takes all roots) after
+   12 steps, or where the shape turned away from the start (MAC < 0.5). */
+static int flt_modal_pknear(const void *model, double U, double k, flutter_complex *p, flutter_complex *v)
+{
+    const flt_modal *c = (const flt_modal *)model;
+    const flutter_modal *m = c->m;
+    flutter_complex A[FLTI_NMAX * FLTI_NMAX], F[FLTI_NMAX * FLTI_NMAX], w[FLTI_NMAX], v0[FLTI_NMAX];
+    flutter_complex s = flt_scale(*p, U / m->b), sig = flt_mul(s, s), lam = sig;
+    double q = 0.5 * m->rho * U * U, nv = 0.0;
+    int n = c->n, i, j, it, st, piv[FLTI_NMAX];
+    if ((st = flt_modal_Q(m, k, A)) != FLUTTER_OK) return st;
+    for (i = 0; i < n; ++i)
+        for (j = 0; j < n; ++j) A[i * n + j] = flt_sub(flt_scale(A[i * n + j], q), flt_modal_kc(c, i, j));
+    for (i = 0; i < n; ++i) nv += flt_abs2(v[i]);
+    if (!(nv > 0.0) || !flt_finite(nv)) return FLUTTER_ENOCONV;
+    nv = 1.0 / FLUTTER_SQRT(nv);
+    for (i = 0; i < n; ++i) v0[i] = v[i] = flt_scale(v[i], nv);
+    for (it = 0; it < 12; ++it) {
+        flutter_complex d = flt_c(0.0, 0.0);
+        double nw = 0.0;
+        for (i = 0; i < n * n; ++i) F[i] = flt_sub(A[i], flt_scale(sig, m->mass[i]));
+        if (!flt_lu(n, F, piv)) {
+            /* sigma is an eigenvalue to the last bit */
+            lam = sig;
+            break;
+        }
+        for (i = 0; i < n; ++i) {
+            flutter_complex t = flt_c(0.0, 0.0);
+            for (j = 0; j < n; ++j) t = flt_add(t, flt_scale(v[j], m->mass[i * n + j]));
+            w[i] = t;
+        }
+        flt_lu_solve(n, F, piv, w);
+        for (i = 0; i < n; ++i) {
+            d = flt_add(d, flt_mul(flt_conj(v[i]), w[i]));
+            nw += flt_abs2(w[i]);
+        }
+        if (!(flt_abs2(d) > 0.0) || !flt_finite(nw) || !(nw > 0.0)) return FLUTTER_ENOCONV;
+        lam = flt_add(sig, flt_div(flt_c(1.0, 0.0), d));
+        nw = 1.0 / FLUTTER_SQRT(nw);
+        for (i = 0; i < n; ++i) v[i] = flt_scale(w[i], nw);
+        if (flt_abs(flt_sub(lam, sig)) <= 1e-14 * flt_abs(lam)) break;
+        sig = lam;
+    }
+    if (it == 12 || !flt_cfinite(lam)) return FLUTTER_ENOCONV;
+    {
+        flutter_complex dd = flt_c(0.0, 0.0);
+        for (i = 0; i < n; ++i) dd = flt_add(dd, flt_mul(flt_conj(v0[i]), v[i]));
+        if (flt_abs2(dd) < 0.5) return FLUTTER_ENOCONV;
+    }
+    s = flt_sqrt(lam);
+    if (s.im < 0.0) s = flt_scale(s, -1.0);
+    *p = flt_scale(s, m->b / U);
     return FLUTTER_OK;
 }
 
@@ -4050,13 +4162,14 @@ typedef struct flt_modal_models {
 
 static int flt_modal_pk_setup(const flutter_modal *m, const flutter_options *o, flt_modal_models *x)
 {
-    int st = flt_modal_setup(m, o, FLTI_LU_M, &x->r, &x->c), i;
+    int st = flt_modal_setup(m, o, &x->r, &x->c), i;
     if (st != FLUTTER_OK) return st;
     for (i = 0; i < x->c.n; ++i) x->wn[i] = x->c.wn[i] * m->b;
     flt_modal_kmodel(&x->c, &x->km);
     x->pm.model = &x->c;
     x->pm.roots = flt_modal_pkroots;
     x->pm.vec = flt_modal_pkvec;
+    x->pm.near = flt_modal_pknear;
     x->pm.n = x->c.n;
     x->pm.uref = m->b * x->c.wn[0];
     x->pm.kfloor = !m->aero && m->table_k[0] > FLTI_K_FLOOR ? m->table_k[0] : FLTI_K_FLOOR;
@@ -4075,13 +4188,13 @@ FLUTTER_DEF int flutter_modal_pk(const flutter_modal *m, double speed, const flu
     if (!modes || !flt_finite(speed) || !(speed > 0.0)) return FLUTTER_EINVAL;
     if ((st = flt_modal_pk_setup(m, o, &x)) != FLUTTER_OK) return st;
     for (i = 0; i < x.c.n; ++i) {
-        st = flt_pk_mode(&x.pm, &x.r, speed, i, flt_c(0.0, x.wn[i] / speed), 0, 0, &p[i], &it);
+        st = flt_pk_mode(&x.pm, &x.r, speed, i, flt_c(0.0, x.wn[i] / speed), 0, 0, 0, &p[i], &it);
         if (st != FLUTTER_OK) return st;
         for (j = 0; j < i; ++j)
             if (flt_pk_same(p[i], p[j])) break;
         if (j < i) {
             /* two ranks met on one fixed point: this one takes another */
-            st = flt_pk_mode(&x.pm, &x.r, speed, -1, flt_c(0.0, x.wn[i] / speed), p, i, &p[i], &it);
+            st = flt_pk_mode(&x.pm, &x.r, speed, -1, flt_c(0.0, x.wn[i] / speed), p, i, 0, &p[i], &it);
             if (st != FLUTTER_OK) return st;
         }
         modes[i].freq = speed * p[i].im / m->b;
@@ -4149,7 +4262,7 @@ FLUTTER_DEF int flutter_modal_divergence(const flutter_modal *m, const flutter_o
     double U;
     int st;
     if (!out) return FLUTTER_EINVAL;
-    if ((st = flt_modal_setup(m, o, FLTI_LU_M, &r, &c)) != FLUTTER_OK) return st;
+    if ((st = flt_modal_setup(m, o, &r, &c)) != FLUTTER_OK) return st;
     if (!m->aero && m->table_k[0] != 0.0) return FLUTTER_ERANGE;
     if ((st = flt_modal_div(&c, 1, &U)) != FLUTTER_OK) return st;
     if (!(U < HUGE_VAL)) return FLUTTER_NO_FLUTTER;
@@ -4165,7 +4278,7 @@ FLUTTER_DEF int flutter_modal_divergence(const flutter_modal *m, const flutter_o
 static int flt_modal_pk_solve(const flutter_modal *m, const flutter_options *o, flt_sink *w, int want_all,
                               flt_modal_models *x, double *lost)
 {
-    flutter_complex vc[FLTI_NMAX * FLTI_NMAX], vt[FLTI_NMAX * FLTI_NMAX];
+    flt_fvec vc[FLTI_NMAX * FLTI_NMAX], vt[FLTI_NMAX * FLTI_NMAX];
     int st = flt_modal_pk_setup(m, o, x);
     if (st != FLUTTER_OK) return st;
     return flt_pk_sweep(&x->pm, &x->r, w, want_all, vc, vt, lost);
