@@ -1481,6 +1481,19 @@ static void flt_assign(int n, const flutter_complex *p, flutter_complex *z, flut
     int used_p[FLTI_NMAX], used_z[FLTI_NMAX], step, i, j, src[FLTI_NMAX];
     FLUTTER_ASSERT(n >= 1 && n <= FLTI_NMAX);
     if (n == 1) return;
+    if (n == 2) {
+        /* the common case in place */
+        int sw = p ? flt_abs2(flt_sub(z[0], p[0])) + flt_abs2(flt_sub(z[1], p[1]))
+                         > flt_abs2(flt_sub(z[1], p[0])) + flt_abs2(flt_sub(z[0], p[1]))
+                   : flt_z_valid(z[1]) && (!flt_z_valid(z[0]) || z[1].re > z[0].re);
+        if (sw) {
+            flutter_complex t = z[0];
+            z[0] = z[1];
+            z[1] = t;
+            if (dz) { t = dz[0]; dz[0] = dz[1]; dz[1] = t; }
+        }
+        return;
+    }
     if (!p) {
         for (i = 0; i < n; ++i) src[i] = i;
         for (i = 1; i < n; ++i) {
@@ -1493,11 +1506,6 @@ static void flt_assign(int n, const flutter_complex *p, flutter_complex *z, flut
             }
             src[j] = t;
         }
-    } else if (n == 2) {
-        int sw = flt_abs2(flt_sub(z[0], p[0])) + flt_abs2(flt_sub(z[1], p[1]))
-                 > flt_abs2(flt_sub(z[1], p[0])) + flt_abs2(flt_sub(z[0], p[1]));
-        src[0] = sw;
-        src[1] = 1 - sw;
     } else {
         for (i = 0; i < n; ++i) used_p[i] = used_z[i] = 0;
         for (step = 0; step < n; ++step) {
@@ -1562,6 +1570,8 @@ typedef struct flt_keng {
     int stride;            /* n, or 2 n with derivatives */
     double k[FLTI_KSLOTS];
     int j[FLTI_KSLOTS];
+    int hump_c, hump_t;            /* the interval (grid indices) whose hump tests hump[] holds */
+    unsigned char hump[FLTI_NMAX]; /* 0 no, 1 yes, 2 not computed */
 } flt_keng;
 
 static flutter_complex *flt_kY(const flt_keng *e, int s) { return e->ws + s * e->stride; }
@@ -1801,7 +1811,7 @@ static int flt_kextremum(flt_keng *e, flt_kbr *br, double s, double *kx, double 
    inside, across zero or within its curvature times the step squared
    (a parabola through points h apart misplaces a narrow extremum, a hump
    mode's peak, by about that much). */
-static int flt_khump(const flt_keng *e, int b, int sp, int sc, int stt)
+static int flt_khump_eval(const flt_keng *e, int b, int sp, int sc, int stt)
 {
     flutter_complex Yc = flt_kY(e, sc)[b], Yt = flt_kY(e, stt)[b];
     double fc = flt_kf(e, Yc), ft = flt_kf(e, Yt), jc = (double)e->j[sc], jt = (double)e->j[stt];
@@ -1849,13 +1859,27 @@ static int flt_khump(const flt_keng *e, int b, int sp, int sc, int stt)
     return 0;
 }
 
+/* flt_khump_eval, once per branch and interval (the doubt test and the
+   interval's refinement both ask). */
+static int flt_khump(flt_keng *e, int b, int sp, int sc, int stt)
+{
+    int i;
+    if (e->hump_c != e->j[sc] || e->hump_t != e->j[stt]) {
+        e->hump_c = e->j[sc];
+        e->hump_t = e->j[stt];
+        for (i = 0; i < e->m->n; ++i) e->hump[i] = 2;
+    }
+    if (e->hump[b] == 2) e->hump[b] = (unsigned char)flt_khump_eval(e, b, sp, sc, stt);
+    return e->hump[b];
+}
+
 /* May the interval [c, t] hide something a finer grid would see? The
    branch assignment is doubtful where the prediction misses by 0.3 of the
    distance to the nearest other root (below 1/2 it cannot swap them); a
    crossing may hide where g comes within its own change of the available
    damping, or where g has an extremum that comes back toward it; a root
    may lose its real frequency. */
-static int flt_kdoubtful(const flt_keng *e, int sp, int sc, int stt, const flutter_complex *pred)
+static int flt_kdoubtful(flt_keng *e, int sp, int sc, int stt, const flutter_complex *pred)
 {
     const flutter_complex *Yc = flt_kY(e, sc), *Yt = flt_kY(e, stt);
     int n = e->m->n, b, i;
@@ -1870,9 +1894,6 @@ static int flt_kdoubtful(const flt_keng *e, int sp, int sc, int stt, const flutt
             d = flt_abs2(flt_sub(Yt[b], Yt[i]));
             if (d < sep) sep = d;
         }
-#ifdef FLT_DEBUG
-        printf("   doubt? j %d..%d b %d miss %.3g f %.3g %.3g hump %d\n", e->j[sc], e->j[stt], b, flt_abs2(flt_sub(Yt[b], pred[b])) / (0.09 * sep), flt_kf(e, Yc[b]), flt_kf(e, Yt[b]), flt_khump(e, b, sp, sc, stt));
-#endif
         if (flt_abs2(flt_sub(Yt[b], pred[b])) > 0.09 * sep) return 1;
         if (vc != vt) return 1;
         if (!vc) continue;
@@ -2051,6 +2072,7 @@ static int flt_k_solve(const flt_kmodel *m, const flt_opts *r, flt_sink *w, flut
     e.w = w;
     e.ws = ws;
     e.stride = m->deriv ? 2 * m->n : m->n;
+    e.hump_c = e.hump_t = -1;
     return flt_ksweep(&e);
 }
 
@@ -2064,6 +2086,7 @@ static int flt_k_table(const flt_kmodel *m, const flt_opts *r, flutter_complex *
     e.w = &w;
     e.ws = ws;
     e.stride = m->deriv ? 2 * m->n : m->n;
+    e.hump_c = e.hump_t = -1;
     return flt_ksweep_table(&e, row, user);
 }
 
@@ -2385,9 +2408,6 @@ static int flt_pk_doubtful(int n, const flutter_complex *zp, double up, const fl
             d = flt_abs2(flt_sub(zt[i], zt[q]));
             if (d < sep) sep = d;
         }
-#ifdef FLT_DEBUG
-        printf("   pk doubt? mode %d miss %.3g decay %.3g %.3g\n", i, flt_abs2(flt_sub(zt[i], pred[i])) / (0.09 * sep), dc, dt);
-#endif
         if (flt_abs2(flt_sub(zt[i], pred[i])) > 0.09 * sep) return 1;
         if ((dc < 0.0) != (dt < 0.0)) continue;         /* bracketed */
         if (!zp) {
@@ -2497,6 +2517,7 @@ static int flt_pk_refine_k(const flt_pkmodel *m, const flt_opts *r, double uc, d
        ws, derivatives at ws + n */
     flt_sink_init(&w);
     e.m = km; e.r = r; e.w = &w; e.ws = ws; e.stride = 0;
+    e.hump_c = e.hump_t = -1;
     f0 = flt_kf(&e, Y0[i0]);
     f1 = flt_kf(&e, Y1[i1]);
     if ((f0 < 0.0) == (f1 < 0.0)) return FLUTTER_OK;
@@ -2559,9 +2580,6 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
             /* start from the extrapolated root: two or three iterations fewer */
             g[i] = pred[i].im < 0.0 ? zc[i] : pred[i];
         }
-#ifdef FLT_DEBUG
-        printf(" trial u %.6f (step %d)\n", ut, jt - jc);
-#endif
         if ((st = flt_pk_trial(m, r, ut, g, 1, vc, vt, zt, it, &shared)) != FLUTTER_OK) return st;
         if (vc && !shared) flt_pk_mac(n, vc, zt, vt);
         if (jt - jc > 1 && flt_pk_doubtful(n, jp >= 0 ? zp : 0, up, zc, uc, zt, ut, pred, shared)) {
