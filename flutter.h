@@ -1895,6 +1895,10 @@ static int flt_kdoubtful(flt_keng *e, int sp, int sc, int stt, const flutter_com
             if (d < sep) sep = d;
         }
         if (flt_abs2(flt_sub(Yt[b], pred[b])) > 0.09 * sep) return 1;
+        /* near-coalescence (roots within 5 %): a branch point lies close to
+           the real axis and no interpolant follows the branches across a
+           coarse step; walk it on the grid */
+        if (sep < 0.0025 * (flt_abs2(Yc[b]) + flt_abs2(Yt[b]))) return 1;
         if (vc != vt) return 1;
         if (!vc) continue;
         fc = flt_kf(e, Yc[b]);
@@ -1970,6 +1974,20 @@ static int flt_ksweep_table(flt_keng *e, flt_krow_fn row, void *user)
     return FLUTTER_OK;
 }
 
+/* Two roots within 5 % of each other: near-coalescence, where a branch
+   point lies close to the real k axis. The derivatives there are large and
+   a Hermite extrapolation overshoots; polynomial extrapolation through the
+   last points, on the grid steps flt_kdoubtful then takes, follows the
+   branches. */
+static int flt_kclose(int n, const flutter_complex *Y)
+{
+    int i, q;
+    for (i = 0; i < n; ++i)
+        for (q = i + 1; q < n; ++q)
+            if (flt_abs2(flt_sub(Y[i], Y[q])) < 0.0025 * (flt_abs2(Y[i]) + flt_abs2(Y[q]))) return 1;
+    return 0;
+}
+
 /* Solvers: every FLTI_COARSE-th grid point, an interval bisected (down to
    one grid step) while flt_kdoubtful; pending far ends wait in slots, so
    no grid point is evaluated twice. The crossings found are those of the
@@ -1996,7 +2014,7 @@ static int flt_ksweep(flt_keng *e)
             t = free_slots[--n_free];
             if ((st = flt_keval(e, t, jt)) != FLUTTER_OK) return st;
         }
-        if (n_hist >= 2 && e->m->deriv) {
+        if (n_hist >= 2 && e->m->deriv && !flt_kclose(n, Yc)) {
             /* cubic Hermite extrapolation through the last two points and
                their derivatives (in j: dY/dj = dY/dk k log_k_step) */
             double h = (double)(e->j[sc] - e->j[sp]), u = (double)(e->j[t] - e->j[sp]) / h;

@@ -13,6 +13,7 @@
 #include "test_modal.c"
 #include "test_goland.c"
 #include "test_props.c"
+#include "test_robust.c"
 
 int main(int argc, char **argv)
 {
@@ -31,6 +32,7 @@ int main(int argc, char **argv)
     test_modal();
     test_goland();
     test_props();
+    test_robust();
     if (label) printf("%s: ", label);
     printf("%d passed, %d failed\n", T.passed, T.failed);
     return T.failed ? 1 : 0;
