@@ -1399,6 +1399,7 @@ typedef struct flt_sink {
     flutter_point *pts;
     flutter_modal_point *mpts;
     int cap, count;
+    int want_all;         /* every crossing (a crossings call), not only the lowest-speed onset */
     int have_best;
     int unstable_start;   /* a branch needs more than the available damping at the start */
     flt_cross best;
@@ -1408,7 +1409,7 @@ static void flt_sink_init(flt_sink *w)
 {
     w->pts = 0;
     w->mpts = 0;
-    w->cap = w->count = w->have_best = w->unstable_start = 0;
+    w->cap = w->count = w->want_all = w->have_best = w->unstable_start = 0;
     w->best.speed = w->best.freq = w->best.k = 0.0;
     w->best.branch = w->best.onset = w->best.divergence = 0;
 }
@@ -1737,26 +1738,35 @@ static int flt_krefine(flt_keng *e, flt_kfound *out, int b, double k0, flutter_c
 {
     flt_kbr br;
     flt_cross x;
-    double kr;
-    int st;
-    flt_kbr_init(&br, e, k0, Y0, dY0, k1, Y1, dY1);
-    if (e->m->deriv) {
-        double d0, d1;
-        br.Y = Y0; br.dY = dY0;
-        d0 = flt_kbr_df(&br);
-        br.Y = Y1; br.dY = dY1;
-        d1 = flt_kbr_df(&br);
-        st = flt_knewton(&br, k0, f0, d0, k1, f1, d1, e->r->tol, e->r->max_iter, &kr);
-    } else {
-        st = flt_brent(flt_kbr_f, &br, k0, k1, f0, f1, e->r->tol, e->r->max_iter, &kr);
-    }
-    if (st != FLUTTER_OK) return st;
-    /* Brent's last evaluation is usually at kr; otherwise evaluate there */
-    if (kr != br.kY && (st = flt_kbr_root(&br, kr)) != FLUTTER_OK) return st;
-    if (!flt_z_valid(br.Y)) return FLUTTER_ENOCONV;
-    if (!flt_is_root(flt_kf(e, br.Y), f0, f1)) {   /* a branch swap */
-        out->swap = 1;
-        return FLUTTER_OK;
+    double kr, tol = e->r->tol;
+    int st, pass, only_best = !e->w->want_all;
+    /* A solver that wants only the lowest-speed onset refines no offset,
+       and an onset after the first only to 1e-8 until it proves lower. */
+    if (only_best && !(f1 > f0)) return FLUTTER_OK;
+    if (only_best && e->w->have_best && tol < 1e-8) tol = 1e-8;
+    for (pass = 0; pass < 2; ++pass) {
+        flt_kbr_init(&br, e, k0, Y0, dY0, k1, Y1, dY1);
+        if (e->m->deriv) {
+            double d0, d1;
+            br.Y = Y0; br.dY = dY0;
+            d0 = flt_kbr_df(&br);
+            br.Y = Y1; br.dY = dY1;
+            d1 = flt_kbr_df(&br);
+            st = flt_knewton(&br, k0, f0, d0, k1, f1, d1, tol, e->r->max_iter, &kr);
+        } else {
+            st = flt_brent(flt_kbr_f, &br, k0, k1, f0, f1, tol, e->r->max_iter, &kr);
+        }
+        if (st != FLUTTER_OK) return st;
+        /* Brent's last evaluation is usually at kr; otherwise evaluate there */
+        if (kr != br.kY && (st = flt_kbr_root(&br, kr)) != FLUTTER_OK) return st;
+        if (!flt_z_valid(br.Y)) return FLUTTER_ENOCONV;
+        if (!flt_is_root(flt_kf(e, br.Y), f0, f1)) {   /* a branch swap */
+            out->swap = 1;
+            return FLUTTER_OK;
+        }
+        if (tol == e->r->tol) break;
+        if (1.0 / FLUTTER_SQRT(br.Y.re) > e->w->best.speed * (1.0 + 1e-6)) return FLUTTER_OK;
+        tol = e->r->tol;
     }
     x.k = kr;
     x.speed = 1.0 / FLUTTER_SQRT(br.Y.re);
@@ -1859,6 +1869,19 @@ static int flt_khump_eval(const flt_keng *e, int b, int sp, int sc, int stt)
     return 0;
 }
 
+/* A solver that wants only the lowest-speed onset (no crossing list) need
+   not look at a branch whose speed at both ends of an interval is above
+   twice the best onset found: speed = freq / k changes by the factor of k
+   across the interval and the frequency slowly, so no crossing of that
+   branch inside can be the answer. */
+static int flt_kbeyond(const flt_keng *e, flutter_complex Yc, flutter_complex Yt)
+{
+    double lim;
+    if (e->w->want_all || !e->w->have_best) return 0;
+    lim = 0.25 / (e->w->best.speed * e->w->best.speed);   /* Re Y = 1/speed^2 below (2 best)^-2 */
+    return Yc.re < lim && Yt.re < lim;
+}
+
 /* flt_khump_eval, once per branch and interval (the doubt test and the
    interval's refinement both ask). */
 static int flt_khump(flt_keng *e, int b, int sp, int sc, int stt)
@@ -1894,6 +1917,7 @@ static int flt_kdoubtful(flt_keng *e, int sp, int sc, int stt, const flutter_com
             d = flt_abs2(flt_sub(Yt[b], Yt[i]));
             if (d < sep) sep = d;
         }
+        if (flt_kbeyond(e, Yc[b], Yt[b])) continue;
         if (flt_abs2(flt_sub(Yt[b], pred[b])) > 0.09 * sep) return 1;
         /* near-coalescence (roots within 5 %): a branch point lies close to
            the real axis and no interpolant follows the branches across a
@@ -1928,7 +1952,7 @@ static int flt_kinterval(flt_keng *e, int sp, int sc, int stt, int may_split)
     for (b = 0; b < e->m->n; ++b) {
         flutter_complex Yc = flt_kY(e, sc)[b], Yt = flt_kY(e, stt)[b];
         double fc, ft;
-        if (!flt_z_valid(Yc) || !flt_z_valid(Yt)) continue;
+        if (!flt_z_valid(Yc) || !flt_z_valid(Yt) || flt_kbeyond(e, Yc, Yt)) continue;
         fc = flt_kf(e, Yc);
         ft = flt_kf(e, Yt);
         flutter_complex z = flt_c(0.0, 0.0);
@@ -3084,6 +3108,7 @@ FLUTTER_DEF int flutter_k_crossings(const flutter_section *s, const flutter_opti
     flt_sink_init(&w);
     w.pts = out;
     w.cap = capacity;
+    w.want_all = 1;
     if ((st = flt_sec_k_solve(s, o, &w)) != FLUTTER_OK) return st;
     return flt_crossings_status(&w, capacity, out != 0, count);
 }
@@ -4031,6 +4056,7 @@ FLUTTER_DEF int flutter_modal_k_crossings(const flutter_modal *m, const flutter_
     flt_sink_init(&w);
     w.mpts = out;
     w.cap = capacity;
+    w.want_all = 1;
     if ((st = flt_modal_k_solve(m, o, &w)) != FLUTTER_OK) return st;
     return flt_crossings_status(&w, capacity, out != 0, count);
 }
@@ -4349,6 +4375,7 @@ FLUTTER_DEF int flutter_modal_pk_crossings(const flutter_modal *m, const flutter
     flt_sink_init(&w);
     w.mpts = out;
     w.cap = capacity;
+    w.want_all = 1;
     if ((st = flt_modal_pk_solve(m, o, &w, 1, &x, &lost)) != FLUTTER_OK) return st;
     st = flt_crossings_status(&w, capacity, out != 0, count);
     return st == FLUTTER_OK && lost < HUGE_VAL ? FLUTTER_ENOCONV : st;
