@@ -789,6 +789,12 @@ extern "C" {
 #define FLTI_V_HI 1e6
 #define FLTI_EULER_GAMMA 0.57721566490153286061
 #define FLTI_NMAX FLUTTER_MAX_MODES
+/* Keeps a function with a large frame out of its callers' frames. */
+#if defined(__GNUC__) || defined(__clang__)
+#define FLTI_NOINLINE __attribute__((noinline))
+#else
+#define FLTI_NOINLINE
+#endif
 
 /* ------------------------------------------------------------------------ */
 /* Complex helpers                                                          */
@@ -1476,25 +1482,12 @@ static int flt_crossings_status(const flt_sink *w, int capacity, int have_buffer
    last: the lowest frequency first. */
 static int flt_z_valid(flutter_complex z) { return flt_cfinite(z) && z.re > 0.0; }
 
-static void flt_assign(int n, const flutter_complex *p, flutter_complex *z, flutter_complex *dz)
+/* flt_assign for more than two roots (not inlined: its work arrays stay
+   off the two-root solvers' stack). */
+FLTI_NOINLINE static void flt_assign_n(int n, const flutter_complex *p, flutter_complex *z, flutter_complex *dz)
 {
     flutter_complex oz[FLTI_NMAX], od[FLTI_NMAX];
     int used_p[FLTI_NMAX], used_z[FLTI_NMAX], step, i, j, src[FLTI_NMAX];
-    FLUTTER_ASSERT(n >= 1 && n <= FLTI_NMAX);
-    if (n == 1) return;
-    if (n == 2) {
-        /* the common case in place */
-        int sw = p ? flt_abs2(flt_sub(z[0], p[0])) + flt_abs2(flt_sub(z[1], p[1]))
-                         > flt_abs2(flt_sub(z[1], p[0])) + flt_abs2(flt_sub(z[0], p[1]))
-                   : flt_z_valid(z[1]) && (!flt_z_valid(z[0]) || z[1].re > z[0].re);
-        if (sw) {
-            flutter_complex t = z[0];
-            z[0] = z[1];
-            z[1] = t;
-            if (dz) { t = dz[0]; dz[0] = dz[1]; dz[1] = t; }
-        }
-        return;
-    }
     if (!p) {
         for (i = 0; i < n; ++i) src[i] = i;
         for (i = 1; i < n; ++i) {
@@ -1533,6 +1526,26 @@ static void flt_assign(int n, const flutter_complex *p, flutter_complex *z, flut
         z[i] = oz[i];
         if (dz) dz[i] = od[i];
     }
+}
+
+static void flt_assign(int n, const flutter_complex *p, flutter_complex *z, flutter_complex *dz)
+{
+    FLUTTER_ASSERT(n >= 1 && n <= FLTI_NMAX);
+    if (n == 1) return;
+    if (n == 2) {
+        /* the common case in place */
+        int sw = p ? flt_abs2(flt_sub(z[0], p[0])) + flt_abs2(flt_sub(z[1], p[1]))
+                         > flt_abs2(flt_sub(z[1], p[0])) + flt_abs2(flt_sub(z[0], p[1]))
+                   : flt_z_valid(z[1]) && (!flt_z_valid(z[0]) || z[1].re > z[0].re);
+        if (sw) {
+            flutter_complex t = z[0];
+            z[0] = z[1];
+            z[1] = t;
+            if (dz) { t = dz[0]; dz[0] = dz[1]; dz[1] = t; }
+        }
+        return;
+    }
+    flt_assign_n(n, p, z, dz);
 }
 
 /* ------------------------------------------------------------------------ */
@@ -1728,10 +1741,25 @@ static int flt_knewton(flt_kbr *br, double a, double fa, double da, double b, do
 
 /* Refines the sign change of branch b's f between (k0, Y0, f0) on the high-k
    side and (k1, Y1, f1), records it if it is a root (not a branch swap). */
+#define FLTI_KFOUND 8
 typedef struct flt_kfound {
-    flt_cross x[2 * FLTI_NMAX];
-    int n, swap;
+    flt_keng *e;
+    flt_cross x[FLTI_KFOUND];   /* held until the interval is known not to split */
+    int n, swap, flushed;
 } flt_kfound;
+
+/* Holds a crossing of the interval; past FLTI_KFOUND they are recorded at
+   once (and the interval can no longer be split). */
+static void flt_kfound_add(flt_kfound *f, const flt_cross *x)
+{
+    int i;
+    if (f->n == FLTI_KFOUND) {
+        for (i = 0; i < f->n; ++i) flt_record(f->e->w, &f->x[i]);
+        f->n = 0;
+        f->flushed = 1;
+    }
+    f->x[f->n++] = *x;
+}
 
 static int flt_krefine(flt_keng *e, flt_kfound *out, int b, double k0, flutter_complex Y0, flutter_complex dY0,
                        double f0, double k1, flutter_complex Y1, flutter_complex dY1, double f1)
@@ -1776,8 +1804,7 @@ static int flt_krefine(flt_keng *e, flt_kfound *out, int b, double k0, flutter_c
        can turn back along a branch (the p-k method confirms the onset). */
     x.onset = f1 > f0;
     x.divergence = 0;
-    FLUTTER_ASSERT(out->n < 2 * FLTI_NMAX);
-    out->x[out->n++] = x;
+    flt_kfound_add(out, &x);
     return FLUTTER_OK;
 }
 
@@ -1948,7 +1975,8 @@ static int flt_kinterval(flt_keng *e, int sp, int sc, int stt, int may_split)
 {
     flt_kfound fd;
     int b, st, i;
-    fd.n = fd.swap = 0;
+    fd.e = e;
+    fd.n = fd.swap = fd.flushed = 0;
     for (b = 0; b < e->m->n; ++b) {
         flutter_complex Yc = flt_kY(e, sc)[b], Yt = flt_kY(e, stt)[b];
         double fc, ft;
@@ -1971,7 +1999,7 @@ static int flt_kinterval(flt_keng *e, int sp, int sc, int stt, int may_split)
             if ((st = flt_krefine(e, &fd, b, kx, Yx, dYx, fx, e->k[stt], Yt, dYt, ft)) != FLUTTER_OK) return st;
         }
     }
-    if (fd.swap && may_split && e->j[stt] - e->j[sc] > 1) return FLTI_SPLIT;
+    if (fd.swap && may_split && !fd.flushed && e->j[stt] - e->j[sc] > 1) return FLTI_SPLIT;
     for (i = 0; i < fd.n; ++i) flt_record(e->w, &fd.x[i]);
     return FLUTTER_OK;
 }
@@ -2535,8 +2563,8 @@ static int flt_pkbr_decay(void *user, double u, double *fx)
    is nearest the sweep's finds it with one root per step instead of a p-k
    iteration per step; the point counts only if it is a root whose speed
    lies in the step. *found 0: the caller refines on the speed. */
-static int flt_pk_refine_k(const flt_pkmodel *m, const flt_opts *r, double uc, double kc, double ut, double kt,
-                           flt_cross *x, int *found)
+FLTI_NOINLINE static int flt_pk_refine_k(const flt_pkmodel *m, const flt_opts *r, double uc, double kc, double ut,
+                                         double kt, flt_cross *x, int *found)
 {
     const flt_kmodel *km = m->km;
     flutter_complex Y0[FLTI_NMAX], Y1[FLTI_NMAX], dY0[FLTI_NMAX], dY1[FLTI_NMAX], ws[2 * FLTI_NMAX];
@@ -3941,25 +3969,31 @@ static int flt_table_weights(const flutter_modal *m, double k, double *w)
     return FLUTTER_OK;
 }
 
+/* Q from the table; a function of its own (not inlined) so that its spline
+   work space is on the stack only while a table is interpolated, not along
+   every solver's chain with a callback. */
+FLTI_NOINLINE static int flt_modal_Qtable(const flutter_modal *m, double k, flutter_complex *Q)
+{
+    double w[FLUTTER_MAX_TABLE];
+    int n = m->n, i, j, st;
+    if ((st = flt_table_weights(m, k, w)) != FLUTTER_OK) return st;
+    for (i = 0; i < n * n; ++i) Q[i] = flt_c(0.0, 0.0);
+    for (j = 0; j < m->table_count; ++j) {
+        if (w[j] == 0.0) continue;
+        for (i = 0; i < n * n; ++i) Q[i] = flt_add(Q[i], flt_scale(m->table_Q[j * n * n + i], w[j]));
+    }
+    if (!flt_cfinite_all(Q, n * n)) return FLUTTER_EINVAL;   /* entries near DBL_MAX */
+    return FLUTTER_OK;
+}
+
 static int flt_modal_Q(const flutter_modal *m, double k, flutter_complex *Q)
 {
-    int n = m->n, i, j, st;
     if (!(k >= 0.0) || !flt_finite(k)) return FLUTTER_ENOCONV;
     FLUTTER_AERO_HOOK(k);
-    if (m->aero) {
-        return m->aero(m->aero_user, k, m->mach, Q) != 0 || !flt_cfinite_all(Q, n * n) ? FLUTTER_ECALLBACK
-                                                                                      : FLUTTER_OK;
-    } else {
-        double w[FLUTTER_MAX_TABLE];
-        if ((st = flt_table_weights(m, k, w)) != FLUTTER_OK) return st;
-        for (i = 0; i < n * n; ++i) Q[i] = flt_c(0.0, 0.0);
-        for (j = 0; j < m->table_count; ++j) {
-            if (w[j] == 0.0) continue;
-            for (i = 0; i < n * n; ++i) Q[i] = flt_add(Q[i], flt_scale(m->table_Q[j * n * n + i], w[j]));
-        }
-        if (!flt_cfinite_all(Q, n * n)) return FLUTTER_EINVAL;   /* entries near DBL_MAX */
-    }
-    return FLUTTER_OK;
+    if (m->aero)
+        return m->aero(m->aero_user, k, m->mach, Q) != 0 || !flt_cfinite_all(Q, m->n * m->n) ? FLUTTER_ECALLBACK
+                                                                                             : FLUTTER_OK;
+    return flt_modal_Qtable(m, k, Q);
 }
 
 FLUTTER_DEF int flutter_modal_aero(const flutter_modal *m, double k, flutter_complex *Q)
@@ -4661,6 +4695,13 @@ FLUTTER_DEF int flutter_altitude_for_mach(const flutter_wing *w, double mach, co
 #undef FLTI_EULER_GAMMA
 #undef FLTI_COARSE
 #undef FLTI_NMAX
+#undef FLTI_NOINLINE
+#undef FLTI_KSLOTS
+#undef FLTI_KTMP
+#undef FLTI_SPLIT
+#undef FLTI_KFOUND
+#undef FLTI_FOLLOW_DEPTH
+#undef FLTI_K_EXTRAP
 #if defined(__GNUC__) || defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
