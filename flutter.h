@@ -1,4 +1,4 @@
-/* flutter.h - v0.6.0 - aeroelastic flutter analysis in one C header.
+/* flutter.h - v0.7.0 - aeroelastic flutter analysis in one C header.
    No allocation, no global state, no dependency beyond libm. C99 and C++11.
 
    A typical-section wing (plunge h, pitch alpha about an elastic axis) in an
@@ -36,11 +36,18 @@
                         or static under FLUTTER_STATIC.
      FLUTTER_MAX_MODES  largest n of a modal system (default 16). It sizes
                         flutter_modal_vg_point, so every file must agree. The
-                        modal solvers keep n x n complex matrices sized by it
-                        on the stack: measured (gcc -O2 -fstack-usage) about
-                        13 KB in the entry point and some 35 KB along the
-                        deepest chain (modal p-k) at 16, growing as its square;
-                        the section solvers need under 2 KB.
+                        modal solvers keep at most two n x n complex matrices
+                        sized by it on the stack at once (16 KB at 16), so
+                        their stack grows as its square; the engines' small
+                        per-root buffers grow with it linearly. Measured high-
+                        water marks (bench/stack.c, x86-64, gcc -O2), at the
+                        default 16: section K-method 3.8 to 5.9 KB, p-k 5.4 KB,
+                        other section solvers under 4.7 KB; modal K 14.7 KB,
+                        modal p-k 18.0 KB; n = 16 modal K and p-k each run in
+                        a thread whose whole stack is 20 KB and 24 KB. To
+                        lower it, set FLUTTER_MAX_MODES to the largest n you
+                        solve (2 for the section alone); see the README's
+                        stack table.
      FLUTTER_MAX_TABLE  most reduced frequencies in a tabulated Q(k) (default 64).
    Set only in the file that defines FLUTTER_IMPLEMENTATION:
      FLUTTER_SQRT, FLUTTER_EXP, FLUTTER_LOG, FLUTTER_FABS, FLUTTER_POW,
@@ -120,6 +127,7 @@
      flutter_pk, flutter_pk_table:
          theodorsen g tol max_iter compressibility mach aero
      flutter_pk_method: the same and v_min v_max v_points
+     flutter_divergence: theodorsen compressibility mach aero
      flutter_p, flutter_p_method (structural damping has no place in the
      real quartic, so g is not read): p_aero compressibility mach, and
      v_min v_max v_points tol max_iter for the method
@@ -162,12 +170,13 @@
    positive definite); options out of range. With o->aero set, a failing
    callback is FLUTTER_ECALLBACK. Every sweep and iteration is capped, so a
    call does bounded work: the K-method evaluates C(k) at most k_points + 1
-   times for the sweep (no grid point twice) and at most max_iter + 1 times
-   for each sign change of g - o->g it refines, a crossing or a branch swap
-   its root check rejects: at most two per grid interval, so never more than
-   (k_points + 1) + 2 k_points (max_iter + 1); usually k_points / 16 + 1 for
-   the sweep and a dozen per crossing. The README's "Guarantees" lists the
-   bound of every solver; tests/workbound.c checks them.
+   times for the sweep (no grid point twice) and, per interval it tries and
+   per branch, at most 2 (max_iter + 1) + 62 more (a refinement, or a hidden
+   pair: an extremum search of at most 62 evaluations and two refinements);
+   it tries at most 2 k_points intervals. Usually k_points / 16 + 1 for the
+   sweep and three per crossing: the exercise takes 17 evaluations. The
+   README's "Guarantees" lists the bound of every solver; tests/workbound.c
+   checks them.
 
    Aerodynamics
      flutter_complex flutter_theodorsen(double k)
@@ -192,19 +201,31 @@
    K-method (the flutter determinant, V-g)
      int flutter_k_method(const flutter_section *s, const flutter_options *o, flutter_point *out)
          Sweeps k from k_max down to k_min, solves the complex quadratic in X
-         for both branches, follows them by continuity (linear prediction, not
-         sorting), finds where g crosses o->g, and refines each bracket with
-         Brent's method (whose first step is the text's interpolation on g) to
+         for both branches, follows them by continuity (prediction, not
+         sorting), finds where g crosses o->g, and refines each crossing to
          o->tol in k. The lowest-speed onset. OK, NO_FLUTTER, EINVAL, ENOCONV,
-         EUNSTABLE (a branch needs more than o->g already at k_max).
-         The solver walks every 16th point of the k_points grid and bisects an
-         interval, down to one grid step, wherever the branch assignment, a
-         near miss of g = o->g (a crossing, or an extremum whose parabolic
-         estimate lies within its curvature times the step squared of
-         o->g: a hump mode's narrow peak) or a loss of real frequency is in
-         doubt; the
-         crossings it finds are those of the whole grid (a property test
-         checks this against the full table and against a grid 8 times finer).
+         EUNSTABLE (a branch needs more than o->g already at k_max). The
+         K-method cannot see static divergence (zero frequency): see
+         flutter_divergence and flutter_pk_method.
+         How (the one K engine every K-method uses): every 16th point of the
+         k_points grid, with Theodorsen's aerodynamics dX/dk as well (from
+         dC/dk = i C^2 (1 + R^2 - R/k), R = H0/H1); branches predicted by a
+         cubic Hermite in X through the last two points; an interval
+         bisected, down to one grid step, where the prediction misses by 0.3
+         of the distance to the other root, where the roots are within 5 %
+         (near-coalescence: walked on the grid with polynomial prediction),
+         where a root loses its real frequency, or where the Hermite
+         interpolant of g has an extremum that comes back toward o->g. An
+         extremum that may hide a pair of crossings inside an interval is
+         located (golden section) and both crossings refined. A crossing is
+         refined by Newton's method with dg/dk inside its bracket (Brent's
+         method without derivatives, e.g. user aerodynamics), along the
+         branch's Hermite reference, and kept only if g = o->g there; a sign
+         change that is a branch swap bisects its interval. flutter_k_method
+         (not the crossings call) refines no offset and no onset that cannot
+         be the lowest. Property tests check the crossings against the full
+         table, a grid 8 times finer and mpmath references (hump modes tuned
+         to 1e-7 of their peak, near-coalescence to 0.2 %).
      int flutter_k_crossings(const flutter_section *s, const flutter_options *o,
                              flutter_point *out, int capacity, int *count)
          Every crossing, onsets and offsets, sorted by speed. OK (count >= 1),
@@ -287,27 +308,59 @@
 
    p-k method (the text's form: complex A(ik) at k = Im p)
      int flutter_pk(const flutter_section *s, double speed, const flutter_options *o, flutter_mode modes[2])
-         det[p^2 M + K/V^2 - k^2 A(k)] = 0, a quadratic in p^2; each mode
-         starts at its wind-off frequency and takes the root of its rank by
-         frequency until k = Im p agrees to o->tol (ENOCONV after max_iter
-         root evaluations: half for secant steps, the rest for a bracketed
-         zero of Im p(k) - k where the secant stalls). Sorted by frequency.
-         EINVAL for speed outside [1e-6, 1e6]; ECALLBACK.
+         det[p^2 M + (1 + i g) K/V^2 - k^2 A(k)] = 0, a quadratic in p^2; each
+         mode starts at its wind-off frequency and takes the root of its rank
+         by frequency until k = Im p agrees to o->tol (a secant on k; ENOCONV
+         after max_iter root evaluations: half for secant steps, the rest for
+         a bracketed zero of Im p(k) - k where the secant stalls). A root
+         still real to 1e-3 at the aerodynamics' floor (k = 1e-6) is taken as
+         aperiodic, Im p = 0. If both ranks meet on one fixed point, the
+         second takes the other. Sorted by frequency. EINVAL for speed
+         outside [1e-6, 1e6]; ECALLBACK.
      int flutter_pk_method(const flutter_section *s, const flutter_options *o, flutter_point *out)
-         Walks the v_points speed grid (16 steps at a time, halved where the
-         modes' continuity or a near-zero decay is in doubt), each mode
-         starting from its extrapolated root; where a decay crosses zero the
-         point p = ik is refined as the K-method crossing it is (Brent on k),
-         or by Brent on V if the K-method does not bracket it there. Equals
-         the K-method's speed to the tolerance. Structural damping o->g enters
-         as (1 + i g) K. EUNSTABLE if a mode grows already at v_min;
-         NO_FLUTTER, ENOCONV, ECALLBACK, EINVAL.
+         The first instability: the static divergence speed (as
+         flutter_divergence) where it lies in [v_min, v_max] before every
+         flutter onset (out->divergence = 1, freq = k = 0), else the lowest
+         flutter onset of the speed sweep. The sweep (the one p-k engine of
+         the section and modal p-k) walks the v_points grid 16 steps at a
+         time, halving a step where the modes' continuity (a root that misses
+         its extrapolation by 0.3 of the distance to the other mode, or two
+         modes on one root) or a near-zero decay is in doubt; each mode starts
+         from its extrapolated root and is iterated to 1e-8 in k (to o->tol
+         where its decay is near zero or two modes are near one root). Where
+         a decay crosses zero the point p = ik is refined as the K-method
+         crossing it is (Newton on k along that K branch), or by Brent on V,
+         and kept only if the decay is zero there: a mode whose fixed point
+         merges with another and vanishes, the iteration then taking a root
+         already unstable, jumps across zero without a root, and such a jump
+         is never reported as flutter. Statuses: OK; NO_FLUTTER; EUNSTABLE if
+         a mode grows already at v_min or V_D < v_min; ENOCONV if a mode is
+         lost that way (or two modes stay on one root at one grid step)
+         before any instability: use flutter_k_crossings or flutter_p_method
+         there; ECALLBACK, EINVAL. Structural damping o->g enters as
+         (1 + i g) K, so an onset equals the K-method's to the tolerance.
      int flutter_pk_table(const flutter_section *s, const flutter_options *o, const double *speeds,
                           int n, flutter_mode *modes)
-         V-Omega-Gamma for n speeds into modes[2 j + i], modes followed from
-         speed to speed by continuity of the eigenvalue (not sorted).
-         EINVAL (n < 1, NULL, a speed outside [1e-6, 1e6]), ENOCONV (any
-         speed), ECALLBACK; modes is work space on error.
+         V-Omega-Gamma for n speeds into modes[2 j + i]: the first row as
+         flutter_pk, then modes followed from speed to speed by continuity of
+         the eigenvalue (not sorted), never two on one root; a step in which
+         a mode moves by 0.3 of the distance to the other, or both meet, is
+         halved internally (down to 1/256 of it), so speeds far apart are
+         followed, not guessed. EINVAL (n < 1, NULL, a speed outside [1e-6,
+         1e6]), ENOCONV (any speed, or two modes still on one root at the
+         finest step), ECALLBACK; modes is work space on error.
+     int flutter_divergence(const flutter_section *s, const flutter_options *o, flutter_point *out)
+         Static divergence: det[K/V^2 - B(0)] = 0, B(0) = lim k^2 A(k) (with
+         Theodorsen: l_alpha k^2 -> -2 C(0), m_alpha k^2 -> (1 + 2a) C(0),
+         C(0) = 1, divided by beta under Prandtl-Glauert), so V_D =
+         sqrt(mu r2 beta / (1 + 2a)); user aerodynamics are extrapolated to
+         k = 0 from k = 2.5e-7, 5e-7, 1e-6 (assuming the k ln k behaviour of
+         Theodorsen's C). out->speed = V_D, divergence = 1, freq = k = 0.
+         NO_FLUTTER where the section never diverges (elastic axis at or
+         ahead of the aerodynamic centre, 1 + 2a <= 0). Structural damping is
+         not read: (1 + i g) K models harmonic motion, and the static
+         stiffness is K. Reads theodorsen compressibility mach aero.
+         EINVAL, ECALLBACK.
 
    Flight conditions
      int flutter_isa(double altitude_m, flutter_atmosphere *out)
@@ -372,20 +425,45 @@
      int flutter_modal_k_crossings(..., flutter_modal_point *out, int capacity, int *count)
      int flutter_modal_vg_table(..., flutter_modal_vg_point *rows, int capacity, int *count)
          K-method: [M + rho b^2 Q(k)/(2k^2)] eta = lambda Kc eta, lambda = (1 + i g)/w^2,
-         at each k of the sweep; modes followed by eigenvalue continuity; every
-         crossing of g = 0 refined by Brent. Conventions as for the section.
+         the eigenvalues 1/lambda of A^{-1} Kc (A = M + rho b^2 Q/(2k^2), LU
+         per k) at each k. The section's K engine: the same adaptive sweep,
+         continuity, bisection and hidden-pair search, without derivatives
+         (a 3-point prediction, and an interval bisected where g comes within
+         its own change of 0), every crossing refined by Brent and checked.
+         The method (not the crossings call) leaves branches alone whose
+         speed at both ends of an interval is above twice the best onset.
+         Conventions as for the section.
      int flutter_modal_pk(const flutter_modal *m, double speed, const flutter_options *o, flutter_mode *modes)
          The n modes at one speed (m/s): freq in rad/s, decay = Re s in 1/s,
          sorted by frequency.
      int flutter_modal_pk_method(const flutter_modal *m, const flutter_options *o, flutter_modal_point *out)
      int flutter_modal_pk_crossings(..., flutter_modal_point *out, int capacity, int *count)
-         p-k sweep over U = V b w_1, V in [v_min, v_max]: each mode iterated to
-         k = b Im(s)/U (secant steps), followed by eigenvalue continuity and
-         checked by the MAC of its eigenvector against the previous speed's.
-         The methods return EUNSTABLE if a mode is unstable at the low-speed
-         end. With a tabulated Q, every k the iteration visits must lie in
+         p-k sweep over U = V b w_1, V in [v_min, v_max], by the section's p-k
+         engine (adaptive steps, the bracketed fallback, the aperiodic
+         shortcut, onsets refined as K crossings and checked, jumps never
+         reported): each mode iterated to k = b Im(s)/U, its root found by
+         Rayleigh quotient iteration on the pencil (q Q - Kc, M) from its last
+         shape (n^3/3 a step where QR of the whole problem costs about
+         10 n^3; QR only at v_min and where that iteration fails), followed
+         by eigenvalue continuity and checked by the MAC of its shape against
+         the previous speed's (shapes kept in single precision). The method
+         returns the first instability: the divergence speed (as
+         flutter_modal_divergence, Q(0) extrapolated from small k with a
+         callback) where it lies in the range before every onset, else the
+         lowest onset; the crossings call lists the modes' decay sign
+         changes (not the divergence), and ENOCONV, with the crossings found
+         before, where a mode was lost. EUNSTABLE if a mode is unstable at
+         the low-speed end. With a tabulated Q, every k the iteration visits must lie in
          the table: at v_min, k = b w / U is large, so raise v_min (or
          tabulate to high k) or expect ERANGE.
+     int flutter_modal_divergence(const flutter_modal *m, const flutter_options *o, flutter_modal_point *out)
+         Static divergence: K eta = q Re Q(0) eta, the smallest q > 0 of a
+         real eigenvalue, U_D = sqrt(2 q / rho) (out->speed; omega = k = 0,
+         divergence = 1). Q(0): the table's point at k = 0 (ERANGE if its
+         first k is not 0), or the callback at k = 0; where the callback
+         fails there, extrapolated from k = 2.5e-7, 5e-7, 1e-6 as for the
+         section. Kc's damping is not read. NO_FLUTTER where it never
+         diverges; EINVAL, ERANGE, ECALLBACK.
      Modal errors (EINVAL): n outside 1..FLUTTER_MAX_MODES; mass or stiffness
      NULL, non-finite, not symmetric or not positive definite; b, rho <= 0;
      mach < 0; g non-finite; without a callback, a table with fewer than 2 or
@@ -403,6 +481,18 @@
    ===========================================================================
    VERSION HISTORY
    ===========================================================================
+   0.7.0 (2026-12-16)  One K engine and one p-k engine serve the section
+                       and modal methods. K: dC/dk, Hermite prediction and
+                       Newton refinement (the exercise in 17 evaluations),
+                       hidden pairs of crossings inside one interval found,
+                       near-coalescence walked on the grid. p-k: jumps never
+                       reported as flutter, static divergence reported where
+                       it comes first (flutter_divergence,
+                       flutter_modal_divergence), tables refined internally
+                       so modes never share a root. Modal p-k by Rayleigh
+                       quotient iteration on the tracked root (n = 10 Goland:
+                       23 M instructions, was 374 M), modal K 11 M (was 38 M);
+                       n = 16 solves in a 24 KB thread stack.
    0.6.0 (2026-12-15)  Reliability: numbers that would leave the double range
                        are EINVAL (speeds and v_min in [1e-6, 1e6], r2 - x^2 >
                        1e-10 r2, coefficient and polynomial overflow); single
@@ -433,9 +523,9 @@
 #define FLUTTER_H
 
 #define FLUTTER_VERSION_MAJOR 0
-#define FLUTTER_VERSION_MINOR 6
+#define FLUTTER_VERSION_MINOR 7
 #define FLUTTER_VERSION_PATCH 0
-#define FLUTTER_VERSION_STRING "0.6.0"
+#define FLUTTER_VERSION_STRING "0.7.0"
 
 #ifndef FLUTTER_DEF
 #ifdef FLUTTER_STATIC
@@ -652,66 +742,106 @@ typedef struct flutter_modal_vg_point {
     int valid[FLUTTER_MAX_MODES];
 } flutter_modal_vg_point;
 
+/* Every function below returns a status (FLUTTER_OK, ...) unless it says
+   otherwise; the manual at the top gives each one's errors. */
+
+/* One-line text of a status code. */
 FLUTTER_DEF const char *flutter_strerror(int status);
 
+/* Aerodynamics */
+/* Theodorsen's C(k) = H1/(H1 + i H0), to 1e-14 on [1e-6, 1e3]. */
 FLUTTER_DEF flutter_complex flutter_theodorsen(double k);
+/* The text's rational approximation of C(k) (R.T. Jones). */
 FLUTTER_DEF flutter_complex flutter_theodorsen_approx(double k);
+/* l_h, l_alpha, m_h, m_alpha at k through the solvers' own path. */
 FLUTTER_DEF int flutter_coefficients(double a, double k, const flutter_options *o,
                                      flutter_complex c[4]);
 
+/* The two-DOF section: K-method (V-g) */
+/* The lowest-speed flutter onset of the k sweep. */
 FLUTTER_DEF int flutter_k_method(const flutter_section *s, const flutter_options *o,
                                  flutter_point *out);
+/* Every crossing of g = o->g, onsets and offsets, sorted by speed. */
 FLUTTER_DEF int flutter_k_crossings(const flutter_section *s, const flutter_options *o,
                                     flutter_point *out, int capacity, int *count);
+/* The V-g / V-f table: k_points + 1 rows of both branches. */
 FLUTTER_DEF int flutter_vg_table(const flutter_section *s, const flutter_options *o,
                                  flutter_vg_point *rows, int capacity, int *count);
 
+/* Roots of a complex polynomial of degree 1 to 8 (Aberth-Ehrlich). */
 FLUTTER_DEF int flutter_poly_roots(int degree, const flutter_complex *coef, flutter_complex *roots);
 
+/* One-DOF pitch flutter of a section of pitch inertia mu r2. */
 FLUTTER_DEF int flutter_sdof(double a, double inertia, const flutter_options *o, flutter_point *out);
 
+/* The steady binary section: divergence and coalescence dynamic pressures. */
 FLUTTER_DEF int flutter_steady(const flutter_steady_section *s, double *q_divergence, double *q_flutter);
+/* Its four roots at q and the text's stability category. */
 FLUTTER_DEF int flutter_steady_roots(const flutter_steady_section *s, double q, flutter_complex p[4],
                                      int *category);
 
+/* p-method (quasi-steady or steady aerodynamics): the four roots at one speed. */
 FLUTTER_DEF int flutter_p(const flutter_section *s, double speed, const flutter_options *o,
                           flutter_complex roots[4]);
+/* The lowest speed where a p-method root enters Re > 0 (flutter or divergence). */
 FLUTTER_DEF int flutter_p_method(const flutter_section *s, const flutter_options *o, flutter_point *out);
 
+/* p-k method: both modes at one speed. */
 FLUTTER_DEF int flutter_pk(const flutter_section *s, double speed, const flutter_options *o,
                            flutter_mode modes[2]);
+/* The first instability of the p-k sweep: flutter onset, or divergence first. */
 FLUTTER_DEF int flutter_pk_method(const flutter_section *s, const flutter_options *o, flutter_point *out);
+/* Both modes at n speeds, followed by continuity. */
 FLUTTER_DEF int flutter_pk_table(const flutter_section *s, const flutter_options *o, const double *speeds,
                                  int n, flutter_mode *modes);
-
+/* Static divergence speed V_D of the section. */
 FLUTTER_DEF int flutter_divergence(const flutter_section *s, const flutter_options *o, flutter_point *out);
+
+/* Flight conditions */
+/* US Standard Atmosphere 1976 at a geometric altitude. */
 FLUTTER_DEF int flutter_isa(double altitude_m, flutter_atmosphere *out);
+/* The nondimensional section of a dimensional wing at density rho. */
 FLUTTER_DEF int flutter_wing_section(const flutter_wing *w, double rho, flutter_section *s);
+/* The Mach-consistent K-method flutter point at one altitude. */
 FLUTTER_DEF int flutter_match_point(const flutter_wing *w, double altitude_m, const flutter_options *o,
                                     flutter_match *out);
+/* The same for one-DOF pitch flutter. */
 FLUTTER_DEF int flutter_sdof_match_point(const flutter_wing *w, double altitude_m, const flutter_options *o,
                                          flutter_match *out);
+/* Match points at n altitudes, each row with its own status. */
 FLUTTER_DEF int flutter_boundary(const flutter_wing *w, const double *altitudes_m, int n,
                                  const flutter_options *o, flutter_match *out);
+/* The altitude whose match-point true airspeed is tas. */
 FLUTTER_DEF int flutter_altitude_for_speed(const flutter_wing *w, double tas, const flutter_options *o,
                                            flutter_match *out);
+/* The altitude whose match-point Mach number is mach. */
 FLUTTER_DEF int flutter_altitude_for_mach(const flutter_wing *w, double mach, const flutter_options *o,
                                           flutter_match *out);
 
+/* n modes in modal form */
+/* Eigenvalues of a complex n x n matrix (balanced Hessenberg QR). */
 FLUTTER_DEF int flutter_eigenvalues(int n, const flutter_complex *A, flutter_complex *lambda);
+/* Q(k) as the modal solvers see it (callback or interpolated table). */
 FLUTTER_DEF int flutter_modal_aero(const flutter_modal *m, double k, flutter_complex *Q);
+/* The lowest-speed flutter onset of the modal k sweep. */
 FLUTTER_DEF int flutter_modal_k_method(const flutter_modal *m, const flutter_options *o,
                                        flutter_modal_point *out);
+/* Every modal crossing of g = 0, sorted by speed. */
 FLUTTER_DEF int flutter_modal_k_crossings(const flutter_modal *m, const flutter_options *o,
                                           flutter_modal_point *out, int capacity, int *count);
+/* The modal V-g table: k_points + 1 rows of every mode. */
 FLUTTER_DEF int flutter_modal_vg_table(const flutter_modal *m, const flutter_options *o,
                                        flutter_modal_vg_point *rows, int capacity, int *count);
+/* Every mode at one speed (m/s) by p-k. */
 FLUTTER_DEF int flutter_modal_pk(const flutter_modal *m, double speed, const flutter_options *o,
                                  flutter_mode *modes);
+/* The first instability of the modal p-k sweep: flutter onset, or divergence first. */
 FLUTTER_DEF int flutter_modal_pk_method(const flutter_modal *m, const flutter_options *o,
                                         flutter_modal_point *out);
+/* Every decay sign change of the modal p-k sweep's modes, sorted by speed. */
 FLUTTER_DEF int flutter_modal_pk_crossings(const flutter_modal *m, const flutter_options *o,
                                            flutter_modal_point *out, int capacity, int *count);
+/* Static divergence speed of a modal system, from Q at k = 0. */
 FLUTTER_DEF int flutter_modal_divergence(const flutter_modal *m, const flutter_options *o,
                                          flutter_modal_point *out);
 
@@ -4321,7 +4451,8 @@ static int flt_modal_div(const flt_modal *c, int try0, double *U)
     *U = HUGE_VAL;
     if (!m->aero) {
         if ((st = flt_modal_Q(m, m->table_k[0], Q)) != FLUTTER_OK) return st;
-    } else if (!try0 || m->aero(m->aero_user, 0.0, m->mach, Q) != 0 || !flt_cfinite_all(Q, n * n)) {
+    } else if (!try0 || (FLUTTER_AERO_HOOK(0.0), m->aero(m->aero_user, 0.0, m->mach, Q) != 0)
+               || !flt_cfinite_all(Q, n * n)) {
         {
             /* Q(h) in Q, Q(2h) - Q(h) in K, Q(4h) in F4 */
             flutter_complex *f1 = Q, *f2 = K;
