@@ -2337,6 +2337,7 @@ static int flt_pk_pick(int n, const flutter_complex *p, int rank, flutter_comple
             int bi = -1;
             for (i = 0; i < n; ++i)
                 if (!used[i] && (bi < 0 || p[i].im < p[bi].im)) bi = i;
+            if (bi < 0) break;
             used[bi] = 1;
             pick = bi;
         }
@@ -2838,38 +2839,48 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
 }
 
 /* The modes at a user's next speed u1 from their roots z0 at u0 (as s = u p):
-   a step in which a mode moves by 0.3 of the distance to its nearest
-   neighbour, or two modes meet on one root, is halved, down to 2^-8 of
-   the step (at most 511 trials); two modes still on one root there is
-   ENOCONV. A table so is never guessed across speeds too far apart. */
+   walked in steps, a step in which a mode moves by 0.3 of the distance to
+   its nearest neighbour, or two modes meet on one root, halved (down to
+   2^-8 of the whole), a step accepted doubled again; two modes still on one
+   root at the smallest step is ENOCONV. At most 2 * 256 + 8 trials. A table
+   so is never guessed across speeds too far apart. */
 #define FLTI_FOLLOW_DEPTH 8
 
 static int flt_pk_follow(const flt_pkmodel *m, const flt_opts *r, double u0, const flutter_complex *z0, double u1,
-                         flutter_complex *z1, int *it, int depth)
+                         flutter_complex *z1, int *it)
 {
-    flutter_complex zm[FLTI_NMAX];
-    int shared, st, i, q, n = m->n, doubt = 0;
-    if ((st = flt_pk_trial(m, r, u1, z0, 0, 0, 0, z1, it, &shared)) != FLUTTER_OK) return st;
-    doubt = shared;
-    for (i = 0; i < n && !doubt; ++i) {
-        double sep = HUGE_VAL;
-        for (q = 0; q < n; ++q) {
-            double d;
-            if (q == i) continue;
-            d = flt_abs2(flt_sub(z0[i], z0[q]));
-            if (d < sep) sep = d;
-            d = flt_abs2(flt_sub(z1[i], z1[q]));
-            if (d < sep) sep = d;
+    flutter_complex zc[FLTI_NMAX];
+    double uc = u0, span = u1 - u0, h = span, hmin = span / (double)(1 << FLTI_FOLLOW_DEPTH);
+    int shared, st, i, q, n = m->n, trials = 0;
+    for (i = 0; i < n; ++i) zc[i] = z0[i];
+    while (uc != u1) {
+        double ut = FLUTTER_FABS(u1 - uc) <= FLUTTER_FABS(h) * (1.0 + 1e-12) ? u1 : uc + h;
+        int doubt;
+        if (++trials > 2 * (1 << FLTI_FOLLOW_DEPTH) + 8) return FLUTTER_ENOCONV;
+        if ((st = flt_pk_trial(m, r, ut, zc, 0, 0, 0, z1, it, &shared)) != FLUTTER_OK) return st;
+        doubt = shared;
+        for (i = 0; i < n && !doubt; ++i) {
+            double sep = HUGE_VAL;
+            for (q = 0; q < n; ++q) {
+                double d;
+                if (q == i) continue;
+                d = flt_abs2(flt_sub(zc[i], zc[q]));
+                if (d < sep) sep = d;
+                d = flt_abs2(flt_sub(z1[i], z1[q]));
+                if (d < sep) sep = d;
+            }
+            if (flt_abs2(flt_sub(z1[i], zc[i])) > 0.09 * sep) doubt = 1;
         }
-        if (flt_abs2(flt_sub(z1[i], z0[i])) > 0.09 * sep) doubt = 1;
+        if (doubt && FLUTTER_FABS(h) > FLUTTER_FABS(hmin) * (1.0 + 1e-12)) {
+            h *= 0.5;
+            continue;
+        }
+        if (shared) return FLUTTER_ENOCONV;
+        uc = ut;
+        for (i = 0; i < n; ++i) zc[i] = z1[i];
+        h = FLUTTER_FABS(2.0 * h) < FLUTTER_FABS(span) ? 2.0 * h : span;
     }
-    if (!doubt) return FLUTTER_OK;
-    if (depth >= FLTI_FOLLOW_DEPTH) return shared ? FLUTTER_ENOCONV : FLUTTER_OK;
-    {
-        double um = 0.5 * (u0 + u1);
-        if ((st = flt_pk_follow(m, r, u0, z0, um, zm, it, depth + 1)) != FLUTTER_OK) return st;
-        return flt_pk_follow(m, r, um, zm, u1, z1, it, depth + 1);
-    }
+    return FLUTTER_OK;
 }
 /* ------------------------------------------------------------------------ */
 /* Aerodynamics: Bessel functions and Theodorsen's function                 */
@@ -3961,7 +3972,7 @@ FLUTTER_DEF int flutter_pk_table(const flutter_section *s, const flutter_options
                 cur[i] = flt_c(m0[i].decay, m0[i].freq);
                 it[i] = m0[i].iterations;
             }
-        } else if ((st = flt_pk_follow(&x.pm, &x.r, speeds[j - 1], prev, speeds[j], cur, it, 0)) != FLUTTER_OK) {
+        } else if ((st = flt_pk_follow(&x.pm, &x.r, speeds[j - 1], prev, speeds[j], cur, it)) != FLUTTER_OK) {
             return st;
         }
         for (i = 0; i < 2; ++i) flt_mode_out(speeds[j], flt_scale(cur[i], 1.0 / speeds[j]), it[i], &modes[2 * j + i]);

@@ -172,16 +172,10 @@ $(REL)/overrides.ok: tests/overrides.c flutter.h
 # analyze
 # ---------------------------------------------------------------------------
 # cppcheck: every finding is fatal except these, each a deliberate choice or a
-# false positive explained here (nothing is suppressed by hand in the sources):
+# false positive explained here (nothing is suppressed by hand in the sources;
+# flutter.h needs none):
 #   variableScope     style advice ("could be declared in an inner scope"):
 #                     the header and tools declare at the top of a block on purpose.
-#   negativeIndex     flutter.h, the line `used[bi] = 1;` of the modal p-k rank
-#                     pick: bi = -1 only if no mode is unused, impossible for
-#                     t <= rank < n (n >= 1 is checked on entry); cppcheck
-#                     assumes the loop over i < n may be empty.
-#   legacyUninitvar   flutter.h, the line predicting pred[i] from prev[i] in the
-#                     modal K sweep: prev[] is read only for j >= 1, after the
-#                     j = 0 pass has set every prev[i], i < n.
 #   negativeIndex     tools/flutter_cli.c, `c->origin[a], c->origin[b]` after
 #                     the check that more than one of four options is set: set[]
 #                     is 0 or 1, so two distinct ids were found and a, b >= 0.
@@ -193,8 +187,6 @@ $(REL)/overrides.ok: tests/overrides.c flutter.h
 rel_line = $(shell grep -n -F -e "$(2)" $(1) 2>/dev/null | head -n 1 | cut -d: -f1)
 rel_supp = $(if $(call rel_line,$(2),$(3)),--suppress=$(1):$(2):$(call rel_line,$(2),$(3)))
 REL_SUPP = --suppress=variableScope \
-  $(call rel_supp,negativeIndex,flutter.h,used[bi] = 1;) \
-  $(call rel_supp,legacyUninitvar,flutter.h,pred[i] = j >= 2 ? flt_sub(flt_scale(prev[i], 2.0), prev2[i]) : prev[i];) \
   $(call rel_supp,negativeIndex,tools/flutter_cli.c,c->origin[a], c->origin[b]) \
   $(call rel_supp,knownConditionTrueFalse,tools/plot.c,if (s[1] == '{'))
 REL_CPPCHECK = $(CPPCHECK) --enable=warning,style,performance,portability --error-exitcode=1 \

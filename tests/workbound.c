@@ -36,8 +36,9 @@
      flutter_pk                    3 I (each mode iterates at most I times,
                                    one evaluation per iteration; a mode
                                    that met the other's root once more).
-     flutter_pk_table              3 I + (n - 1) 511 (4 I) for n speeds: each
-                                   step halved up to 8 times (511 trials at
+     flutter_pk_table              3 I + (n - 1) 520 (4 I) for n speeds: each
+                                   step walked in sub-steps halved down to
+                                   1/256 and doubled back (520 trials at
                                    most), a trial two modes and at most two
                                    re-solves of a shared root.
      flutter_pk_method             I (2 + 4 A) + 2 (I + 3 + I (I + 1)):
@@ -493,7 +494,7 @@ static void wb_sections(void)
                 wb_reset_cb();
                 wb_start();
                 st = flutter_pk_table(s, &o, V, 6, modes);
-                wb_check(F_PKT, st, 3.0 * I + 5.0 * 511.0 * 4.0 * I, 0);
+                wb_check(F_PKT, st, 3.0 * I + 5.0 * 520.0 * 4.0 * I, 0);
                 wb_reset_cb();
                 wb_start();
                 st = flutter_pk_method(s, &o, &p);
