@@ -2191,7 +2191,8 @@ static int flt_ksweep(flt_keng *e)
         if (top > 0) {
             t = pend[--top];
         } else {
-            int jt = e->j[sc] + FLTI_COARSE < N ? e->j[sc] + FLTI_COARSE : N;
+            int stride = e->m->deriv ? 2 * FLTI_COARSE : FLTI_COARSE;
+            int jt = e->j[sc] + stride < N ? e->j[sc] + stride : N;
             FLUTTER_ASSERT(n_free > 0);
             t = free_slots[--n_free];
             if ((st = flt_keval(e, t, jt)) != FLUTTER_OK) return st;
@@ -4460,10 +4461,13 @@ static int flt_modal_div(const flt_modal *c, int try0, double *U)
     int piv[FLTI_NMAX], n = c->n, i, st;
     double best = 0.0;
     *U = HUGE_VAL;
+    if (m->aero && try0) {
+        FLUTTER_AERO_HOOK(0.0);
+        try0 = m->aero(m->aero_user, 0.0, m->mach, Q) == 0 && flt_cfinite_all(Q, n * n);
+    }
     if (!m->aero) {
         if ((st = flt_modal_Q(m, m->table_k[0], Q)) != FLUTTER_OK) return st;
-    } else if (!try0 || (FLUTTER_AERO_HOOK(0.0), m->aero(m->aero_user, 0.0, m->mach, Q) != 0)
-               || !flt_cfinite_all(Q, n * n)) {
+    } else if (!try0) {
         {
             /* Q(h) in Q, Q(2h) - Q(h) in K, Q(4h) in F4 */
             flutter_complex *f1 = Q, *f2 = K;
