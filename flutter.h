@@ -1971,6 +1971,36 @@ static int flt_kextremum(flt_keng *e, flt_kbr *br, double s, double *kx, double 
     return FLUTTER_OK;
 }
 
+/* On [0, 1] with f0, f1 of one sign and slopes d0, d1 (times the interval):
+   does the cubic Hermite interpolant have an interior extremum toward zero
+   no farther from it than the farther end? It needs f heading for zero at
+   the start and away from it at the end. */
+static int flt_hermite_toward(double f0, double d0, double f1, double d1)
+{
+    double a2 = 3.0 * (f1 - f0) - 2.0 * d0 - d1, a3 = 2.0 * (f0 - f1) + d0 + d1;
+    double sg = f0 < 0.0 ? 1.0 : -1.0, far = FLUTTER_FABS(f0) > FLUTTER_FABS(f1) ? FLUTTER_FABS(f0) : FLUTTER_FABS(f1);
+    double qa = 3.0 * a3, qb = 2.0 * a2, qc = d0, ss[2];
+    int i, ns = 0;
+    if (!(sg * d0 > 0.0) || !(sg * d1 < 0.0)) return 0;
+    if (qa == 0.0) {
+        if (qb != 0.0) ss[ns++] = -qc / qb;
+    } else {
+        double disc = qb * qb - 4.0 * qa * qc;
+        if (disc >= 0.0) {
+            double q = -0.5 * (qb + (qb >= 0.0 ? 1.0 : -1.0) * FLUTTER_SQRT(disc));
+            ss[ns++] = q / qa;
+            if (q != 0.0) ss[ns++] = qc / q;
+        }
+    }
+    for (i = 0; i < ns; ++i) {
+        double t = ss[i], hv;
+        if (!(t > 0.0 && t < 1.0)) continue;
+        hv = f0 + t * (d0 + t * (a2 + t * a3));
+        if (sg * hv > -far) return 1;
+    }
+    return 0;
+}
+
 /* Does branch b's f, of one sign at both ends of [c, t], come back toward
    zero inside (an extremum that may cross it)? With derivatives: the cubic
    Hermite interpolant has an interior extremum no farther from zero than
@@ -1983,32 +2013,9 @@ static int flt_khump_eval(const flt_keng *e, int b, int sp, int sc, int stt)
     flutter_complex Yc = flt_kY(e, sc)[b], Yt = flt_kY(e, stt)[b];
     double fc = flt_kf(e, Yc), ft = flt_kf(e, Yt), jc = (double)e->j[sc], jt = (double)e->j[stt];
     if (e->m->deriv) {
-        double h = jt - jc, d0 = flt_kdf(e, e->k[sc], Yc, flt_kdY(e, sc)[b]) * h;
-        double d1 = flt_kdf(e, e->k[stt], Yt, flt_kdY(e, stt)[b]) * h;
-        double a2 = 3.0 * (ft - fc) - 2.0 * d0 - d1, a3 = 2.0 * (fc - ft) + d0 + d1;
-        double sg = fc < 0.0 ? 1.0 : -1.0, far = FLUTTER_FABS(fc) > FLUTTER_FABS(ft) ? FLUTTER_FABS(fc) : FLUTTER_FABS(ft);
-        double qa = 3.0 * a3, qb = 2.0 * a2, qc = d0, ss[2];
-        int i, ns = 0;
-        /* an interior extremum toward zero needs f heading for zero at c
-           and away from it at t */
-        if (!(sg * d0 > 0.0) || !(sg * d1 < 0.0)) return 0;
-        if (qa == 0.0) {
-            if (qb != 0.0) ss[ns++] = -qc / qb;
-        } else {
-            double disc = qb * qb - 4.0 * qa * qc;
-            if (disc >= 0.0) {
-                double q = -0.5 * (qb + (qb >= 0.0 ? 1.0 : -1.0) * FLUTTER_SQRT(disc));
-                ss[ns++] = q / qa;
-                if (q != 0.0) ss[ns++] = qc / q;
-            }
-        }
-        for (i = 0; i < ns; ++i) {
-            double s = ss[i], hv;
-            if (!(s > 0.0 && s < 1.0)) continue;
-            hv = fc + s * (d0 + s * (a2 + s * a3));
-            if (sg * hv > -far) return 1;
-        }
-        return 0;
+        double h = jt - jc;
+        return flt_hermite_toward(fc, flt_kdf(e, e->k[sc], Yc, flt_kdY(e, sc)[b]) * h, ft,
+                                  flt_kdf(e, e->k[stt], Yt, flt_kdY(e, stt)[b]) * h);
     }
     if (sp < 0 || !flt_z_valid(flt_kY(e, sp)[b])) return 0;
     {
@@ -2745,6 +2752,88 @@ FLTI_NOINLINE static int flt_pk_refine_k(const flt_pkmodel *m, const flt_opts *r
     return FLUTTER_OK;
 }
 
+/* A hump of a mode inside one speed step: its decay keeps one sign at both
+   ends but comes near zero. The K branch through the two ends' k (the one
+   whose speed is nearest the sweep's, as above) is searched for an extremum
+   of g that crosses the available damping (with derivatives only where the
+   Hermite test says it may); both crossings, if they lie in the step, are
+   refined and returned in speed order, the first an onset. *nx = 0 or 2. */
+FLTI_NOINLINE static int flt_pk_hidden(const flt_pkmodel *m, const flt_opts *r, double uc, double kc, double ut,
+                                       double kt, flt_cross x[2], int *nx)
+{
+    const flt_kmodel *km = m->km;
+    flutter_complex Y0[FLTI_NMAX], Y1[FLTI_NMAX], dY0[FLTI_NMAX], dY1[FLTI_NMAX], ws[2 * FLTI_NMAX], Yx, dYx;
+    flt_keng e;
+    flt_sink w;
+    flt_kbr br;
+    double f0, f1, fx, kx, s, kr[2], lo = uc < ut ? uc : ut, hi = uc < ut ? ut : uc, best0 = HUGE_VAL, best1 = HUGE_VAL;
+    int st, i, i0 = -1, i1 = -1, q;
+    *nx = 0;
+    if (!km || !(kc > 0.0) || !(kt > 0.0) || kc == kt) return FLUTTER_OK;
+    if ((st = km->roots(km->model, kc, Y0, km->deriv ? dY0 : 0)) != FLUTTER_OK) return st;
+    if ((st = km->roots(km->model, kt, Y1, km->deriv ? dY1 : 0)) != FLUTTER_OK) return st;
+    for (i = 0; i < km->n; ++i) {
+        double d0 = FLUTTER_FABS(Y0[i].re - 1.0 / (uc * uc)), d1 = FLUTTER_FABS(Y1[i].re - 1.0 / (ut * ut));
+        if (flt_z_valid(Y0[i]) && d0 < best0) { best0 = d0; i0 = i; }
+        if (flt_z_valid(Y1[i]) && d1 < best1) { best1 = d1; i1 = i; }
+    }
+    if (i0 < 0 || i1 < 0) return FLUTTER_OK;
+    flt_sink_init(&w);
+    e.m = km; e.r = r; e.w = &w; e.ws = ws; e.stride = 0;
+    e.hump_c = e.hump_t = -1;
+    f0 = flt_kf(&e, Y0[i0]);
+    f1 = flt_kf(&e, Y1[i1]);
+    if ((f0 < 0.0) != (f1 < 0.0)) return FLUTTER_OK;   /* a sign change: not hidden */
+    if (!km->deriv) { dY0[i0] = Y0[i0]; dY1[i1] = Y1[i1]; }
+    flt_kbr_init(&br, &e, kc, Y0[i0], dY0[i0], kt, Y1[i1], dY1[i1]);
+    if (km->deriv) {
+        double h = kt - kc, d0, d1;
+        br.Y = Y0[i0]; br.dY = dY0[i0];
+        d0 = flt_kbr_df(&br) * h;
+        br.Y = Y1[i1]; br.dY = dY1[i1];
+        d1 = flt_kbr_df(&br) * h;
+        if (!flt_hermite_toward(f0, d0, f1, d1)) return FLUTTER_OK;
+        flt_kbr_init(&br, &e, kc, Y0[i0], dY0[i0], kt, Y1[i1], dY1[i1]);
+    }
+    s = f0 < 0.0 ? 1.0 : -1.0;
+    if ((st = flt_kextremum(&e, &br, s, &kx, &fx, &Yx, &dYx)) != FLUTTER_OK) return st;
+    if ((fx < 0.0) == (f0 < 0.0)) return FLUTTER_OK;
+    for (q = 0; q < 2; ++q) {
+        double a = q ? kx : kc, b = q ? kt : kx, fa = q ? fx : f0, fb = q ? f1 : fx, V;
+        flutter_complex Ya = q ? Yx : Y0[i0], Yb = q ? Y1[i1] : Yx, dYa = q ? dYx : dY0[i0], dYb = q ? dY1[i1] : dYx;
+        flt_kbr_init(&br, &e, a, Ya, dYa, b, Yb, dYb);
+        if (km->deriv) {
+            double da, db;
+            br.Y = Ya; br.dY = dYa;
+            da = flt_kbr_df(&br);
+            br.Y = Yb; br.dY = dYb;
+            db = flt_kbr_df(&br);
+            flt_kbr_init(&br, &e, a, Ya, dYa, b, Yb, dYb);
+            st = flt_knewton(&br, a, fa, da, b, fb, db, r->tol, r->max_iter, &kr[q]);
+        } else {
+            st = flt_brent(flt_kbr_f, &br, a, b, fa, fb, r->tol, r->max_iter, &kr[q]);
+        }
+        if (st != FLUTTER_OK) return st;
+        if (kr[q] != br.kY && (st = flt_kbr_root(&br, kr[q])) != FLUTTER_OK) return st;
+        if (!flt_z_valid(br.Y) || !flt_is_root(flt_kf(&e, br.Y), fa, fb)) return FLUTTER_OK;
+        V = 1.0 / FLUTTER_SQRT(br.Y.re);
+        if (!(V >= lo * (1.0 - 1e-9)) || !(V <= hi * (1.0 + 1e-9))) return FLUTTER_OK;
+        x[q].speed = V;
+        x[q].k = kr[q];
+        x[q].freq = V * kr[q] * m->fscale;
+        x[q].divergence = 0;
+    }
+    if (x[1].speed < x[0].speed) {
+        flt_cross t = x[0];
+        x[0] = x[1];
+        x[1] = t;
+    }
+    x[0].onset = 1;
+    x[1].onset = 0;
+    *nx = 2;
+    return FLUTTER_OK;
+}
+
 /* The speed sweep of every p-k method: the v_points grid walked
    FLTI_COARSE steps at a time; a doubtful step is halved (down to one grid
    step) and the step grows back after each accepted one. Each step starts
@@ -2793,8 +2882,21 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
             return FLUTTER_OK;
         }
         for (i = 0; i < n; ++i) {
-            flt_cross x;
-            int onset = zc[i].re < 0.0 && zt[i].re >= 0.0, found;
+            flt_cross x, xh[2];
+            int onset = zc[i].re < 0.0 && zt[i].re >= 0.0, found, nh, q;
+            double dc = zc[i].re, dt = zt[i].re;
+            if ((dc < 0.0) == (dt < 0.0) && dc < 0.0
+                && (FLUTTER_FABS(dc) < FLUTTER_FABS(dt - dc) || FLUTTER_FABS(dt) < FLUTTER_FABS(dt - dc))) {
+                /* stable at both ends, near zero: a hump inside the step? */
+                st = flt_pk_hidden(m, r, uc, zc[i].im / uc, ut, zt[i].im / ut, xh, &nh);
+                if (st != FLUTTER_OK) return st;
+                for (q = 0; q < nh; ++q) {
+                    if (!xh[q].onset && !want_all) continue;
+                    xh[q].branch = i;
+                    flt_record(w, &xh[q]);
+                }
+                continue;
+            }
             if (!onset && !(want_all && zc[i].re >= 0.0 && zt[i].re < 0.0)) continue;
             if ((st = flt_pk_refine_k(m, r, uc, zc[i].im / uc, ut, zt[i].im / ut, &x, &found)) != FLUTTER_OK)
                 return st;

@@ -87,13 +87,15 @@ static const double EX_V = 2.1839149592743581974, EX_K = 0.29716520510546105161;
 static const double EX_VA = 2.1702124235634904859;
 static const double EX_PSTEADY = 1.8425168723824979821, EX_PQS = 0.93764931207537190655;
 
-typedef struct section_case { const char *name; flutter_section s; double V; } section_case;
+/* V: the K-method's flutter speed; VD: the p-k method's first instability
+   where static divergence comes first (sqrt(mu r2 / (1 + 2a))), else 0 */
+typedef struct section_case { const char *name; flutter_section s; double V, VD; } section_case;
 static const section_case OTHERS[] = {
-    { "qchord_heavy", { -0.5, -0.3, 50.0, 0.25, 0.2 }, 4.9353931542923402305 },
-    { "aft_ea_mu100", { 0.2, 0.25, 100.0, 0.1, 0.6 }, 2.1742122923462954668 },
-    { "midchord_x25", { 0.0, 0.25, 10.0, 0.3, 0.5 }, 1.2392296631531694691 },
-    { "sigma12", { -0.1, 0.05, 30.0, 0.2, 1.2 }, 2.0484808017282465769 },
-    { "hump_mu10", { 0.2, 0.4, 10.0, 0.15, 1.1 }, 1.6827936536153721960 },
+    { "qchord_heavy", { -0.5, -0.3, 50.0, 0.25, 0.2 }, 4.9353931542923402305, 0.0 },
+    { "aft_ea_mu100", { 0.2, 0.25, 100.0, 0.1, 0.6 }, 2.1742122923462954668, 0.0 },
+    { "midchord_x25", { 0.0, 0.25, 10.0, 0.3, 0.5 }, 1.2392296631531694691, 0.0 },
+    { "sigma12", { -0.1, 0.05, 30.0, 0.2, 1.2 }, 2.0484808017282465769, 0.0 },
+    { "hump_mu10", { 0.2, 0.4, 10.0, 0.15, 1.1 }, 1.6827936536153721960, 1.0350983390135313 },
 };
 
 typedef struct ctx {
@@ -246,8 +248,9 @@ int main(int argc, char **argv)
         acc_text(acc, sizeof acc, c.p.speed, OTHERS[i].V);
         print_row(name, r, acc);
         r = bench_run(c_pk_method, &c);
-        snprintf(name, sizeof name, "pk_method %s", OTHERS[i].name);
-        acc_text(acc, sizeof acc, c.p.speed, OTHERS[i].V);
+        snprintf(name, sizeof name, OTHERS[i].VD > 0.0 ? "pk_method %s (divergence)" : "pk_method %s",
+                 OTHERS[i].name);
+        acc_text(acc, sizeof acc, c.p.speed, OTHERS[i].VD > 0.0 ? OTHERS[i].VD : OTHERS[i].V);
         print_row(name, r, acc);
     }
     c.s = &EX;
