@@ -2834,6 +2834,28 @@ FLTI_NOINLINE static int flt_pk_hidden(const flt_pkmodel *m, const flt_opts *r, 
     return FLUTTER_OK;
 }
 
+/* When to look for a hump inside a speed step whose decays dc, dt (< 0)
+   keep their sign: with a cheap K branch (derivatives, the section) where
+   the decay comes within its own change of zero; else only where the
+   parabola through the last three decays (dp at up; dp > 0 without one)
+   peaks inside the step across zero or within its curvature times the
+   step squared of it, each look costing an eigenvalue solve or more. */
+static int flt_pk_near_zero(const flt_pkmodel *m, double dp, double up, double dc, double uc, double dt, double ut)
+{
+    double d1, d2, curv, vv, fv, h = ut - uc;
+    if (!m->km) return 0;
+    if (m->km->deriv) return FLUTTER_FABS(dc) < FLUTTER_FABS(dt - dc) || FLUTTER_FABS(dt) < FLUTTER_FABS(dt - dc);
+    if (dp > 0.0) return 0;
+    d1 = (dc - dp) / (uc - up);
+    d2 = (dt - dc) / (ut - uc);
+    curv = (d2 - d1) / (ut - up);
+    if (!(curv < 0.0)) return 0;
+    vv = 0.5 * (uc + ut) - 0.5 * d2 / curv;
+    if (!(vv > uc && vv < ut)) return 0;
+    fv = dc + (vv - uc) * (d2 + curv * (vv - ut));
+    return fv >= 0.0 || FLUTTER_FABS(fv) < FLUTTER_FABS(curv) * h * h;
+}
+
 /* The speed sweep of every p-k method: the v_points grid walked
    FLTI_COARSE steps at a time; a doubtful step is halved (down to one grid
    step) and the step grows back after each accepted one. Each step starts
@@ -2885,8 +2907,7 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
             flt_cross x, xh[2];
             int onset = zc[i].re < 0.0 && zt[i].re >= 0.0, found, nh, q;
             double dc = zc[i].re, dt = zt[i].re;
-            if ((dc < 0.0) == (dt < 0.0) && dc < 0.0
-                && (FLUTTER_FABS(dc) < FLUTTER_FABS(dt - dc) || FLUTTER_FABS(dt) < FLUTTER_FABS(dt - dc))) {
+            if ((dc < 0.0) == (dt < 0.0) && dc < 0.0 && flt_pk_near_zero(m, jp >= 0 ? zp[i].re : 1.0, up, dc, uc, dt, ut)) {
                 /* stable at both ends, near zero: a hump inside the step? */
                 st = flt_pk_hidden(m, r, uc, zc[i].im / uc, ut, zt[i].im / ut, xh, &nh);
                 if (st != FLUTTER_OK) return st;
