@@ -326,7 +326,7 @@
          time, halving a step where the modes' continuity (a root that misses
          its extrapolation by 0.3 of the distance to the other mode, or two
          modes on one root) or a near-zero decay is in doubt; each mode starts
-         from its extrapolated root and is iterated to 1e-8 in k (to o->tol
+         from its extrapolated root and is iterated to 1e-6 in k (to o->tol
          where its decay is near zero or two modes are near one root). Where
          a decay crosses zero the point p = ik is refined as the K-method
          crossing it is (Newton on k along that K branch), or by Brent on V,
@@ -2523,7 +2523,7 @@ static int flt_pk_same(flutter_complex a, flutter_complex b)
 /* Every mode at speed u from its guess g[i] (as s = u p) and, with shapes,
    its shape vc[i] at the last speed (into vt[i]): the mode that came from
    farther gives a shared root up and takes the nearest other. z[i] = u p on
-   return; *shared if two modes still hold one root. loosely: to 1e-8 in k
+   return; *shared if two modes still hold one root. loosely: to 1e-6 in k
    but where a decay is near zero or two modes near one root (a sweep
    point), else to the tolerance (a table row). */
 static void flt_fvec_get(int n, const flt_fvec *f, flutter_complex *v)
@@ -2548,7 +2548,7 @@ static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const
     flt_opts loose = *r;
     int n = m->n, i, q, st, pass;
     *shared = 0;
-    if (loosely && loose.tol < 1e-8) loose.tol = 1e-8;
+    if (loosely && loose.tol < 1e-6) loose.tol = 1e-6;
     for (i = 0; i < n; ++i) {
         int close;
         if (vc) flt_fvec_get(n, &vc[i * n], v);
