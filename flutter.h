@@ -207,8 +207,9 @@
          EUNSTABLE (a branch needs more than o->g already at k_max). The
          K-method cannot see static divergence (zero frequency): see
          flutter_divergence and flutter_pk_method.
-         How (the one K engine every K-method uses): every 16th point of the
-         k_points grid, with Theodorsen's aerodynamics dX/dk as well (from
+         How (the one K engine every K-method uses): every 32nd point of the
+         k_points grid (every 16th without derivatives), with Theodorsen's
+         aerodynamics dX/dk as well (from
          dC/dk = i C^2 (1 + R^2 - R/k), R = H0/H1); branches predicted by a
          cubic Hermite in X through the last two points; an interval
          bisected, down to one grid step, where the prediction misses by 0.3
@@ -330,7 +331,10 @@
          where its decay is near zero or two modes are near one root). Where
          a decay crosses zero the point p = ik is refined as the K-method
          crossing it is (Newton on k along that K branch), or by Brent on V,
-         and kept only if the decay is zero there: a mode whose fixed point
+         and kept only if the decay is zero there; a mode stable at both ends
+         of a step but near zero has its K branch searched for a hump inside
+         the step (the K engine's hidden-pair search), so an onset and offset
+         closer than one speed step are found. A mode whose fixed point
          merges with another and vanishes, the iteration then taking a root
          already unstable, jumps across zero without a root, and such a jump
          is never reported as flutter. Statuses: OK; NO_FLUTTER; EUNSTABLE if
