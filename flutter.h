@@ -64,7 +64,7 @@
                         evaluations with it; the library keeps no counter.
 
    ===========================================================================
-   UNITS AND SIGN CONVENTIONS (the notation of EQUATIONS.md)
+   UNITS AND SIGN CONVENTIONS (the notation of docs/theory.md)
    ===========================================================================
    The typical section: plunge h (positive down) and pitch alpha (positive
    nose up) about the elastic axis P. Lengths are in semichords b.
@@ -369,7 +369,7 @@
    Flight conditions
      int flutter_isa(double altitude_m, flutter_atmosphere *out)
          US Standard Atmosphere 1976, geometric altitude -5 km to 86 km
-         (EQUATIONS.md's constants). EINVAL outside or NaN.
+         (docs/theory.md's constants). EINVAL outside or NaN.
      int flutter_wing_section(const flutter_wing *w, double rho, flutter_section *s)
          The nondimensional section of a dimensional wing at density rho:
          mu = m/(pi rho b^2), r2 = I_p/(m b^2), sigma = omega_h/omega_alpha.
@@ -517,7 +517,7 @@
                        dimensional wing, match point, flutter boundary.
    0.3.0 (2026-12-13)  One-DOF pitch, steady binary section, polynomial roots,
                        p-method, p-k method.
-   0.2.0 (2026-12-13)  K-method onset defined by k falling (as EQUATIONS.md).
+   0.2.0 (2026-12-13)  K-method onset defined by k falling (as docs/theory.md).
    0.1.0 (2026-12-13)  Theodorsen's function, coefficients, two-DOF K-method,
                        V-g table, every crossing.
 
@@ -1607,6 +1607,27 @@ static int flt_crossings_status(const flt_sink *w, int capacity, int have_buffer
     if (have_buffer && w->count > capacity) return FLUTTER_ESIZE;
     if (w->unstable_start) return FLUTTER_EUNSTABLE;
     return w->count > 0 ? FLUTTER_OK : FLUTTER_NO_FLUTTER;
+}
+
+/* A solver's status from its sink: EUNSTABLE if it started unstable, else
+   OK with the lowest-speed onset, or NO_FLUTTER. */
+static int flt_method_status(const flt_sink *w)
+{
+    if (w->unstable_start) return FLUTTER_EUNSTABLE;
+    return w->have_best ? FLUTTER_OK : FLUTTER_NO_FLUTTER;
+}
+
+/* A crossings call's sink on the caller's buffer (one of pts, mpts), after
+   the argument checks every crossings call makes. */
+static int flt_sink_list(flt_sink *w, flutter_point *pts, flutter_modal_point *mpts, int capacity, const int *count)
+{
+    if (!count || capacity < 0 || (!pts && !mpts && capacity > 0)) return FLUTTER_EINVAL;
+    flt_sink_init(w);
+    w->pts = pts;
+    w->mpts = mpts;
+    w->cap = capacity;
+    w->want_all = 1;
+    return FLUTTER_OK;
 }
 
 /* Orders the n roots z (and their derivatives dz, if not NULL) to follow
@@ -3155,8 +3176,9 @@ FLUTTER_DEF flutter_complex flutter_theodorsen(double k)
 {
     double j0, j1, y0, y1;
     if (!(k >= 0.0)) return flt_c((double)NAN, (double)NAN);
-    /* C = 1 - (pi/2) k + O(k^2 ln k): below 1e-18 that is 1 to the last bit,
-       and the series' Y terms would overflow for subnormal k */
+    /* C = 1 - (pi/2) k + i k (ln(k/2) + gamma) + O(k^2 ln^2 k): below 1e-18
+       both corrections are under 1e-16 of |C| = 1, and the series' Y terms
+       would overflow for subnormal k */
     if (k < 1e-18) return flt_c(1.0, 0.0);
     if (!flt_finite(k)) return flt_c(0.5, 0.0);
     if (k >= 6.0) {
@@ -3390,10 +3412,8 @@ FLUTTER_DEF int flutter_k_method(const flutter_section *s, const flutter_options
     if (!out) return FLUTTER_EINVAL;
     flt_sink_init(&w);
     if ((st = flt_sec_k_solve(s, o, &w)) != FLUTTER_OK) return st;
-    if (w.unstable_start) return FLUTTER_EUNSTABLE;
-    if (!w.have_best) return FLUTTER_NO_FLUTTER;
-    flt_point_from(&w.best, out);
-    return FLUTTER_OK;
+    if ((st = flt_method_status(&w)) == FLUTTER_OK) flt_point_from(&w.best, out);
+    return st;
 }
 
 FLUTTER_DEF int flutter_k_crossings(const flutter_section *s, const flutter_options *o,
@@ -3401,11 +3421,7 @@ FLUTTER_DEF int flutter_k_crossings(const flutter_section *s, const flutter_opti
 {
     flt_sink w;
     int st;
-    if (!count || capacity < 0 || (!out && capacity > 0)) return FLUTTER_EINVAL;
-    flt_sink_init(&w);
-    w.pts = out;
-    w.cap = capacity;
-    w.want_all = 1;
+    if ((st = flt_sink_list(&w, out, 0, capacity, count)) != FLUTTER_OK) return st;
     if ((st = flt_sec_k_solve(s, o, &w)) != FLUTTER_OK) return st;
     return flt_crossings_status(&w, capacity, out != 0, count);
 }
@@ -4344,10 +4360,8 @@ FLUTTER_DEF int flutter_modal_k_method(const flutter_modal *m, const flutter_opt
     if (!out) return FLUTTER_EINVAL;
     flt_sink_init(&w);
     if ((st = flt_modal_k_solve(m, o, &w)) != FLUTTER_OK) return st;
-    if (w.unstable_start) return FLUTTER_EUNSTABLE;
-    if (!w.have_best) return FLUTTER_NO_FLUTTER;
-    flt_modal_point_from(&w.best, out);
-    return FLUTTER_OK;
+    if ((st = flt_method_status(&w)) == FLUTTER_OK) flt_modal_point_from(&w.best, out);
+    return st;
 }
 
 FLUTTER_DEF int flutter_modal_k_crossings(const flutter_modal *m, const flutter_options *o,
@@ -4355,11 +4369,7 @@ FLUTTER_DEF int flutter_modal_k_crossings(const flutter_modal *m, const flutter_
 {
     flt_sink w;
     int st;
-    if (!count || capacity < 0 || (!out && capacity > 0)) return FLUTTER_EINVAL;
-    flt_sink_init(&w);
-    w.mpts = out;
-    w.cap = capacity;
-    w.want_all = 1;
+    if ((st = flt_sink_list(&w, 0, out, capacity, count)) != FLUTTER_OK) return st;
     if ((st = flt_modal_k_solve(m, o, &w)) != FLUTTER_OK) return st;
     return flt_crossings_status(&w, capacity, out != 0, count);
 }
@@ -4678,11 +4688,7 @@ FLUTTER_DEF int flutter_modal_pk_crossings(const flutter_modal *m, const flutter
     flt_sink w;
     double lost;
     int st;
-    if (!count || capacity < 0 || (!out && capacity > 0)) return FLUTTER_EINVAL;
-    flt_sink_init(&w);
-    w.mpts = out;
-    w.cap = capacity;
-    w.want_all = 1;
+    if ((st = flt_sink_list(&w, 0, out, capacity, count)) != FLUTTER_OK) return st;
     if ((st = flt_modal_pk_solve(m, o, &w, 1, &x, &lost)) != FLUTTER_OK) return st;
     st = flt_crossings_status(&w, capacity, out != 0, count);
     return st == FLUTTER_OK && lost < HUGE_VAL ? FLUTTER_ENOCONV : st;

@@ -37,7 +37,7 @@ static void test_isa_printed(void)
             if (want[c] != want[c]) continue;            /* not printed (nan) */
             count = flight_count(tok[c + 1]);
             /* The table's own rounding is off by up to 1.3 counts in places
-               (tests/data/isa1976.txt), and EQUATIONS.md's R = 287.05287 puts the
+               (tests/data/isa1976.txt), and docs/theory.md's R = 287.05287 puts the
                upper-layer densities up to 2 counts from the printed ones. */
             snprintf(what, sizeof what, "ISA %s m column %d: got %.9g printed %s (%.2f counts)", tok[0], c + 1,
                      got[c], tok[c + 1], fabs(got[c] - want[c]) / count);
@@ -69,7 +69,7 @@ static void test_isa_model(void)
     CHECK_STATUS(flutter_isa(0.0, NULL), FLUTTER_EINVAL);
 }
 
-/* The text's C(k) approximation written out here from EQUATIONS.md, as a user
+/* The text's C(k) approximation written out here from docs/theory.md, as a user
    callback: the K-method through the callback must land on the mpmath
    reference for the approximate C(k) (tests/data/kmethod.txt). */
 static int flight_approx_cb(void *user, double k, double mach, flutter_complex c[4])

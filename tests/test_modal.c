@@ -4,7 +4,7 @@
       (tests/ref/eig_ref.py -> tests/data/eig.txt, mpmath at 50 digits on the
       stored doubles), matched as multisets (greedy nearest pair first).
    2. The two-DOF typical section written as a two-mode modal system
-      (EQUATIONS.md: Q = 2 pi k^2 [[l_h, b l_a], [b m_h, b^2 m_a]]) against the
+      (docs/theory.md: Q = 2 pi k^2 [[l_h, b l_a], [b m_h, b^2 m_a]]) against the
       section solvers (K-method, crossings, V-g table, p-k) and the mpmath
       references tests/data/kmethod.txt and tests/data/pk.txt.
    3. Q(k) from a table: natural cubic spline and linear interpolation against
@@ -289,7 +289,7 @@ static void test_modal_eig_direct(void)
 /* 2. The typical section as a two-mode modal system                        */
 /* ------------------------------------------------------------------------ */
 
-/* EQUATIONS.md: m = mu pi rho b^2, I_p = m r2 b^2, S_a = m b x,
+/* docs/theory.md: m = mu pi rho b^2, I_p = m r2 b^2, S_a = m b x,
    M = [[m, S_a], [S_a, I_p]], K = diag(m sigma^2 w_a^2, I_p w_a^2),
    Q(k) = 2 pi k^2 [[l_h, b l_a], [b m_h, b^2 m_a]]; then U = V b w_a, w = Omega w_a.
    Q is finite as k -> 0: Q(0) = 2 pi [[0, -2 b], [0, b^2 (1 + 2 a)]]. */

@@ -1,7 +1,7 @@
 /* Property tests (issue 7: "Property tests", "Robust branch following").
 
    Every number checked here comes from outside the solver under test: an
-   identity of the equations (EQUATIONS.md), a closed form, a second solver
+   identity of the equations (docs/theory.md), a closed form, a second solver
    of the library (a consistency property), or the independent mpmath
    reference tests/ref/props_ref.py -> tests/data/props.txt.
 
@@ -9,7 +9,7 @@
    here, so the run is the same everywhere), uniform in
        a in [-0.5, 0.3], e in [-0.3, 0.3], mu in [5, 100], r2 in [0.1, 0.5],
        sigma in [0.2, 1.5],
-   redrawn until r2 - x^2 > 1e-3 r2, x = x_alpha = e - a (EQUATIONS.md: the
+   redrawn until r2 - x^2 > 1e-3 r2, x = x_alpha = e - a (docs/theory.md: the
    centre of mass aft of the elastic axis; r2 > x^2 is the positive definite
    mass matrix; the margin keeps the draws away from the singular limit the
    library refuses). About 30 % of the draws have the centre of mass ahead
@@ -18,7 +18,7 @@
    requires that most draws (>= 120 of 200) give one.
 
    1. K-method and p-k method (tp_k_vs_pk). At a p-k flutter point p = ik
-      and the p-k determinant is the K-method's (EQUATIONS.md, p-k method),
+      and the p-k determinant is the K-method's (docs/theory.md, p-k method),
       so for every draw the lowest K-method onset with V inside the p-k
       speed range is the p-k flutter point: V, Omega, k to 1e-10 relative,
       and where the K-method has none the p-k method finds none. Ranges

@@ -1,5 +1,5 @@
 /* Theodorsen's function against the mpmath reference (tests/ref/theodorsen_ref.py),
-   the aerodynamic coefficients against their definitions in EQUATIONS.md. */
+   the aerodynamic coefficients against their definitions in docs/theory.md. */
 
 #define THEO_MAX_ROWS 8000
 
@@ -44,7 +44,7 @@ static void test_theodorsen(void)
     c = flutter_theodorsen_approx(-2.0);
     CHECK(isnan(c.re) && isnan(c.im));
 
-    /* Coefficients: definitions of EQUATIONS.md at one k, with C from the reference
+    /* Coefficients: definitions of docs/theory.md at one k, with C from the reference
        table's value C(0.1) = 0.83192410496527613... - 0.17230222873419501... i. */
     {
         flutter_complex co[4];

@@ -2,7 +2,7 @@
 """Goland wing flutter by strip theory (Theodorsen, exact C(k)) and assumed modes.
 
 Independent reference for the n-mode modal solver of flutter.h, written from
-/work/shared/EQUATIONS.md (aerodynamic coefficients, sign conventions, and the
+docs/theory.md (aerodynamic coefficients, sign conventions, and the
 modal form Q = 2 pi k^2 [[l_h, b l_a], [b m_h, b^2 m_a]] in coordinates (h, alpha)).
 
 Goland wing (Goland 1945): cantilever, semi-span l = 6.096 m, chord 1.8288 m
@@ -456,7 +456,7 @@ def geometry_header():
         '#   M = m Jhh + S_alpha (Jha + Jha^T) + I_alpha Jaa    [kinetic energy int (m h_t^2 + 2 S_alpha h_t alpha_t + I_alpha alpha_t^2)/2 dy]',
         '#   K = EI int phi_i\'\' phi_j\'\' dy (bending block) + GJ int psi_i\' psi_j\' dy (torsion block), no bending-torsion coupling',
         '#   Q(k) = 2 pi k^2 [l_h Jhh + b l_alpha Jha + b m_h Jha^T + b^2 m_alpha Jaa]  (complex, not symmetric),',
-        '#     l_h, l_alpha, m_h, m_alpha of EQUATIONS.md at a = -0.34, exact C(k); generalised aero force = q Q(k) eta,',
+        '#     l_h, l_alpha, m_h, m_alpha of docs/theory.md at a = -0.34, exact C(k); generalised aero force = q Q(k) eta,',
         '#     q = rho U^2/2, k = b omega/U (virtual work: Q_ij = int [phi^h_i, phi^a_i] . section force of mode j dy).',
         '# Quadrature: %d-point Gauss-Legendre on [0, l] (y = l (1 + t)/2, w = l w_t/2), nodes by Newton on P_%d in mpmath.' % (NGL, NGL),
         '#   For poly shapes it is exact; for beam/torsion it agrees with adaptive mpmath quad to a relative',

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Independent reference model of the US Standard Atmosphere 1976 below 86 km.
 
-Written from /work/shared/EQUATIONS.md ("Mach and altitude"), not from flutter.h.
+Written from docs/theory.md ("Mach and altitude"), not from flutter.h.
 mpmath at 30 significant digits.
 
     H   = r0 h / (r0 + h)                      geopotential from geometric altitude
@@ -104,13 +104,13 @@ def isa_geopotential(H, R=R):
 def isa(h, R=R):
     """Geometric altitude h [m] -> (T [K], p [Pa], rho [kg/m^3], c [m/s]).
 
-    R defaults to EQUATIONS.md's 287.05287; R_US76 gives the 1976 document's
+    R defaults to docs/theory.md's 287.05287; R_US76 gives the 1976 document's
     own R*/M0 (used only by check_printed_table, for comparison)."""
     return isa_geopotential(geopotential(h), R)
 
 
 # The 1976 document's R*/M0 = 8314.32/28.9644 = 287.053072..., which differs from
-# EQUATIONS.md's 287.05287 (the ISO 2533 / ICAO value, M = 28.964420) by 7e-7.
+# docs/theory.md's 287.05287 (the ISO 2533 / ICAO value, M = 28.964420) by 7e-7.
 R_US76 = mp.mpf('8314.32') / mp.mpf('28.9644')
 
 
@@ -161,7 +161,7 @@ def check_printed_table(path):
     """Compare tests/data/isa1976.txt (printed values) with this model.
 
     Prints, for each printed number, (model - printed) in units of its last
-    printed digit ("counts"), with EQUATIONS.md's R and with the 1976
+    printed digit ("counts"), with docs/theory.md's R and with the 1976
     document's R*/M0.  Returns the largest |counts| seen with each R."""
     worst = {'R': 0, 'R_US76': 0}
     print("%8s  %s" % ("h", "counts off (T p rho c), R=287.05287 | R=R*/M0"))
@@ -194,7 +194,7 @@ def self_checks():
     assert T == T_SL and p == P_SL
     assert abs(rho - mp.mpf('1.22500001812428783292')) < mp.mpf('1e-20')
     assert abs(c - mp.mpf('340.29398802608899455')) < mp.mpf('1e-17')
-    # layer-base temperatures (EQUATIONS.md lapse rates)
+    # layer-base temperatures (docs/theory.md lapse rates)
     for Tb, want in zip(T_BASE, ['288.15', '216.65', '216.65', '228.65',
                                  '270.65', '270.65', '214.65', '186.946']):
         assert abs(Tb - mp.mpf(want)) < mp.mpf('1e-25'), (Tb, want)
@@ -227,7 +227,7 @@ def main():
         worst = check_printed_table(table)
         # printed values vs the model, in last-digit counts (see isa1976.txt):
         # with the document's own R*/M0 only the 84 km density misprint
-        # exceeds one count; with EQUATIONS.md's R the 71-85 km densities
+        # exceeds one count; with docs/theory.md's R the 71-85 km densities
         # reach 2.04 counts
         assert worst['R_US76'] <= mp.mpf('1.3'), worst
         assert worst['R'] <= mp.mpf('2.1'), worst
@@ -236,7 +236,7 @@ def main():
     lines = [
         "# US Standard Atmosphere 1976 model values, 16 significant digits",
         "# source: tests/ref/isa_ref.py (mpmath, 30 digits), written from",
-        "#   /work/shared/EQUATIONS.md 'Mach and altitude': H = r0 h/(r0+h),",
+        "#   docs/theory.md 'Mach and altitude': H = r0 h/(r0+h),",
         "#   r0 = 6356766 m, g0 = 9.80665, R = 287.05287, gamma = 1.4,",
         "#   288.15 K, 101325 Pa, bases 0 11 20 32 47 51 71 84.852 km (geopotential),",
         "#   lapse -6.5 0 +1.0 +2.8 0 -2.8 -2.0 K/km; below 0 m the first layer",

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """K-method (V-g) reference for the 2-DOF typical section.
 
-Written from /work/shared/EQUATIONS.md ("Flutter determinant and K-method"):
+Written from docs/theory.md ("Flutter determinant and K-method"):
 
   mu^2 sigma^2 r2 X^2 - [mu sigma^2 (mu r2 + m_a) + mu r2 (mu + l_h)] X
       + (mu + l_h)(mu r2 + m_a) - (mu x + l_a)(mu x + m_h) = 0,

@@ -2,14 +2,14 @@
 """Reference match points (flutter speed at the Mach number it flies) for a
 dimensional typical section, by the K-method with the exact Theodorsen
 function and an optional Prandtl-Glauert factor.  Written from
-/work/shared/EQUATIONS.md, independently of flutter.h.  mpmath, 30 digits.
+docs/theory.md, independently of flutter.h.  mpmath, 30 digits.
 
 Dimensional section (flutter_wing): semichord b [m], mass m [kg/m], I_p
 [kg m^2/m, about the elastic axis], a and e [semichords aft of mid-chord],
 omega_h and omega_alpha [rad/s].  Nondimensional: mu = m/(pi rho b^2),
 x = e - a, r2 = I_p/(m b^2), sigma = omega_h/omega_alpha.
 
-K-method (EQUATIONS.md): at each k the flutter determinant is a complex
+K-method (docs/theory.md): at each k the flutter determinant is a complex
 quadratic in X = (omega_alpha/omega)^2 (1 + i g); for the roots with
 Re X > 0, Omega = 1/sqrt(Re X), g = Im X/Re X, V = Omega/k.  k is swept
 from 1 down to 0.001 on a logarithmic grid, the two roots are followed by
@@ -62,7 +62,7 @@ def theodorsen(k):
 
 
 def coefficients(k, a, beta):
-    """l_h, l_alpha, m_h, m_alpha of EQUATIONS.md, circulatory terms / beta."""
+    """l_h, l_alpha, m_h, m_alpha of docs/theory.md, circulatory terms / beta."""
     C = theodorsen(k) / beta
     j = mp.mpc(0, 1)
     lh = 1 - 2 * j * C / k
@@ -384,12 +384,12 @@ def main():
 
     hdr = [
         "# Match points: K-method flutter speed flown at its own Mach number",
-        "# source: tests/ref/match_ref.py (mpmath, 30 digits), from /work/shared/EQUATIONS.md:",
+        "# source: tests/ref/match_ref.py (mpmath, 30 digits), from docs/theory.md:",
         "#   K-method with exact Theodorsen C(k) = H1/(H1 + i H0), H_n = J_n - i Y_n;",
         "#   k swept 1 -> 0.001 (%d log-spaced points), branches followed by continuity," % N_GRID,
         "#   lowest-speed crossing of g = 0 rising with speed, refined to full precision;",
         "#   Prandtl-Glauert (pg): every term carrying C divided by beta = sqrt(1 - M^2);",
-        "#   atmosphere tests/ref/isa_ref.py (US 1976 as in EQUATIONS.md, R = 287.05287).",
+        "#   atmosphere tests/ref/isa_ref.py (US 1976 as in docs/theory.md, R = 287.05287).",
         "# Match point: M_0 = 0, U_F = V_F b omega_alpha at M_n, M_{n+1} = U_F/c(h), stop",
         "#   when |M_{n+1} - M_n| <= 1e-13; 'iterations' = number of K-method solves to",
         "#   that stop, the solve at M = 0 included.  Values are the fixed point itself",

@@ -5,7 +5,7 @@ I_p = 0.24 m kg m^2/m, a = -0.2, e = -0.1, omega_h = 40, omega_alpha = 100
 rad/s, at 6500 m with Prandtl-Glauert.
 
 The fixed point of F(M) = U_F(M)/c - M, U_F(M) the K-method flutter speed
-(match_ref.kmethod: mpmath, 30 digits, written from EQUATIONS.md) with C
+(match_ref.kmethod: mpmath, 30 digits, written from docs/theory.md) with C
 divided by beta = sqrt(1 - M^2), and c from isa_ref. The plain step
 M <- U_F(M)/c leaves the region where the K-method has a crossing in
 k <= 1, so the root is bracketed by a scan of M (solves without a crossing

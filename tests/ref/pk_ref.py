@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """p-k method reference, text's exercise section, exact and approximate C(k).
 
-Written from /work/shared/EQUATIONS.md ("p-k method"):
+Written from docs/theory.md ("p-k method"):
 
   det[ p^2 M + K/V^2 - k^2 A(k) ] = 0,   M = mu [[1, x], [x, r2]],  K = mu diag(sigma^2, r2),
   A = [[l_h, l_a], [m_h, m_a]] at k = Im p;  quadratic in P = p^2 with complex coefficients.

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """p-method reference (aerodynamics polynomial in p), text's exercise section.
 
-Written from /work/shared/EQUATIONS.md ("p-method with aerodynamics polynomial in p"):
+Written from docs/theory.md ("p-method with aerodynamics polynomial in p"):
 
   det[ p^2 M + K/V^2 + Ahat(p) ] = 0,  M = mu [[1, x], [x, r2]],  K = mu diag(sigma^2, r2)
   Ahat11 = p^2 + 2 p C
@@ -180,7 +180,7 @@ def main():
         lines.append(' '.join(['divergence', model, fmt(Vd)]))
         print('%-12s flutter V=%s Omega=%s k=%s  divergence V=%s (closed form %s)'
               % (model, mp.nstr(Vf, 20), mp.nstr(Om, 20), mp.nstr(kap, 12), mp.nstr(Vd, 20), mp.nstr(Vd_closed, 20)))
-    # the required check (EQUATIONS.md): steady flutter V = 1.8425, Omega = 0.5568; V_D = 2.828
+    # the required check (docs/theory.md): steady flutter V = 1.8425, Omega = 0.5568; V_D = 2.828
     Vf, Om, kap, Vd = summary['steady']
     assert abs(Vf - mp.mpf('1.8425')) < 5e-5 and abs(Om - mp.mpf('0.5568')) < 5e-5, (Vf, Om)
     assert abs(Vd - mp.mpf('2.828')) < 5e-4
@@ -199,7 +199,7 @@ def main():
         '#   (scan V = 0.005..6 step 0.005, then refined: quasisteady by 2-D findroot of det(i k; V) = 0,',
         '#   steady by findroot of the discriminant of c4 P^2 + c2 P + c0 (P = p^2) = coalescence).',
         '# Divergence: a real root crosses zero, i.e. det(p = 0; V) = 0; equals sqrt(mu r2/(1 + 2a)) = sqrt(8).',
-        '# Check (EQUATIONS.md): steady flutter V = 1.8425, Omega = 0.5568 -- reproduced (asserted).',
+        '# Check (docs/theory.md): steady flutter V = 1.8425, Omega = 0.5568 -- reproduced (asserted).',
         '# Row formats (whitespace separated; first word is the row kind):',
         '#   roots <model> V  Re(s1) Im(s1)  Re(s2) Im(s2)  Re(s3) Im(s3)  Re(s4) Im(s4)',
         '#       s = p V = s/w_alpha, the 4 roots sorted by Im ascending, then Re ascending;',

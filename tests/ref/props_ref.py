@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Reference crossings for the branch-following tests of tests/test_props.c.
 
-Written from /work/shared/EQUATIONS.md ("Flutter determinant and K-method"),
+Written from docs/theory.md ("Flutter determinant and K-method"),
 with the K-method pieces of kmethod_ref.py (track, branch_root, crossings: the
 quadratic in X = (w_alpha/w)^2 (1 + i g), branches followed by continuity,
 every g = g_s sign change refined by findroot on Im X - g_s Re X).

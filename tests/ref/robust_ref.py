@@ -41,7 +41,7 @@ sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np  # noqa: E402
 from scipy.special import hankel2  # noqa: E402
-from scipy.optimize import brentq  # noqa: E402
+from scipy.optimize import brentq, minimize_scalar  # noqa: E402
 import mpmath as mp  # noqa: E402
 import theo  # noqa: E402
 from theo import fmt  # noqa: E402
@@ -609,6 +609,12 @@ HUMP_SEED, HUMP_N = 20240611, 36
 HUMP_DEXP = (2, 3, 4, 5, 6, 7)
 COAL_SEED, COAL_N = 424242, 24
 COAL_NGRID = 20001
+PKH_SEED, PKH_BATCH, PKH_MAXBATCH = 5150423, 500, 80
+PKH_QUOTA = {(d, m): 3 for d in (4, 5, 6, 7) for m in ('exact', 'approx')}   # (d, C): cases
+PKH_SCREEN_N, PKH_NGRID = 1001, 4001
+PKH_GMIN, PKH_DROP = 1e-3, 1.1e-2
+PKV_MIN, PKV_MAX, PKV_N = 0.05, 10.0, 200     # the p-k default speed grid: V_j, j = 0..200
+PKV_STEP = mp.mpf('0.04975')                  # (10 - 0.05)/200, the cell width
 
 
 def speeds(n):
@@ -947,6 +953,266 @@ def do_coalpop(rows, notes):
     notes['coalpop'] = (summary, len(secs))
 
 
+# ---------------------------------------------------------------- 6. pkhump
+def pk_cell(V):
+    """floor((V - 0.05)/0.04975): the cell [V_c, V_(c+1)] of the p-k default speed grid holding V."""
+    return int(mp.floor((mp.mpf(V) - mp.mpf('0.05')) / PKV_STEP))
+
+
+def vtrack_worst(R):
+    """vtrack, plus each case's worst pairing ratio (track_dbl's rule)."""
+    out = R.copy()
+    worst = np.zeros(R.shape[0])
+    for j in range(1, R.shape[1]):
+        p, r = out[:, j - 1], R[:, j]
+        ds = np.abs(r[:, 0] - p[:, 0]) + np.abs(r[:, 1] - p[:, 1])
+        dw = np.abs(r[:, 1] - p[:, 0]) + np.abs(r[:, 0] - p[:, 1])
+        sw = dw < ds
+        out[sw, j] = r[sw][:, ::-1]
+        worst = np.maximum(worst, np.minimum(ds, dw) / np.maximum(ds, dw))
+    s0 = out[:, 0, 0].real < out[:, 0, 1].real
+    out[s0] = out[s0][:, :, ::-1]
+    return out, worst
+
+
+def gvals(X, ks):
+    """g and V on a tracked grid, nan where Re X <= 0 (no real frequency)."""
+    v = X.real > 0
+    Re = np.where(v, X.real, 1.0)
+    G = np.where(v, X.imag / Re, np.nan)
+    V = np.where(v, 1 / np.sqrt(Re) / ks[:, None], np.nan)
+    return G, V
+
+
+def pkh_humps(G):
+    """Discrete interior maxima of g on each branch that drop by > PKH_DROP max(1, |g_p|) on both
+    sides before the next maximum, the end of the range or a stretch without real frequency."""
+    out = []
+    n = G.shape[0]
+    for b in range(2):
+        g = G[:, b]
+        mx = [j for j in range(1, n - 1) if g[j] > g[j - 1] and g[j] >= g[j + 1]]
+        for i, j in enumerate(mx):
+            lo = mx[i - 1] if i > 0 else 0
+            hi = mx[i + 1] if i + 1 < len(mx) else n - 1
+            L, H = g[lo:j + 1], g[j:hi + 1]
+            nl, nh = np.nonzero(np.isnan(L))[0], np.nonzero(np.isnan(H))[0]
+            L = L[nl[-1] + 1:] if len(nl) else L
+            H = H[:nh[0]] if len(nh) else H
+            need = PKH_DROP * max(1.0, abs(g[j]))
+            if g[j] - L.min() > need and g[j] - H.min() > need:
+                out.append((b, j))
+    return out
+
+
+def pkh_screen(model, pd, ks, X, dlist):
+    """Double-precision screen of one section tracked on ks: for each clear hump with g_p >= PKH_GMIN
+    and each d in dlist, g_s = g_p (1 - 10^-d); the case is kept when both branches start stable at
+    k_max, the onset/offset pair (brentq about the peak) has 0.05 < V_on < V_off < 10 in one cell of the
+    p-k default speed grid, and no other crossing (grid sign change) or other maximum above g_s comes
+    near or below it in speed.  [(b, j, k_p, g_p, {d: (V_on, V_off, ln k_on, ln k_off)})]"""
+    G, V = gvals(X, ks)
+    lks = np.log(ks)
+    dlk = lks[0] - lks[1]
+    valid = X.real > 0
+
+    def Xat(lk, Xr):
+        k = math.exp(lk)
+        r = kroots_dbl(np.array([k]), C_dbl(model, np.array([k])), pd)[0]
+        return r[int(np.argmin(np.abs(r - Xr)))]
+    allmax = [(b, j) for b in range(2) for j in range(1, len(ks) - 1)
+              if G[j, b] > G[j - 1, b] and G[j, b] >= G[j + 1, b]]
+    out = []
+    for b, j in pkh_humps(G):
+        if not G[j, b] >= 0.5 * PKH_GMIN:
+            continue
+        Xr = X[j, b]
+        o = minimize_scalar(lambda lk: -(lambda Z: Z.imag / Z.real)(Xat(lk, Xr)),
+                            bracket=(lks[j + 1], lks[j], lks[j - 1]), tol=1e-12)
+        lkp, gp = float(o.x), -float(o.fun)
+        if not (lks[j + 1] < lkp < lks[j - 1] and gp >= PKH_GMIN):
+            continue
+        fits = {}
+        for d in dlist:
+            gs = gp * (1 - 10.0 ** -d)
+            if not (G[0] < gs).all():
+                continue
+            # a crossing hidden next to a stretch without real frequency is not handled by KSweep
+            f = np.where(valid, X.imag - gs * X.real, np.nan)
+            edge = valid & ~np.vstack([valid[1:], valid[-1:]]) | valid & ~np.vstack([valid[:1], valid[:-1]])
+            if ((f > 0) != (X.imag > 0))[edge].any():
+                continue
+
+            def F(lk):
+                Z = Xat(lk, Xr)
+                return Z.imag - gs * Z.real
+            ends = []
+            for sgn in (1, -1):      # onset above k_p (sgn = +1), offset below
+                lo_, step = lkp, 1e-7
+                while True:
+                    hi_ = lo_ + sgn * step
+                    if not (lks[-1] <= hi_ <= 0.0) or abs(hi_ - lkp) > 3 * dlk:
+                        hi_ = None
+                        break
+                    if F(hi_) < 0:
+                        break
+                    lo_, step = hi_, 2 * step
+                if hi_ is None:
+                    break
+                ends.append(brentq(F, min(lo_, hi_), max(lo_, hi_), xtol=1e-15, rtol=1e-15))
+            if len(ends) < 2:
+                continue
+            Von, Voff = [1 / math.sqrt(Xat(t, Xr).real) / math.exp(t) for t in ends]
+            if not (PKV_MIN < Von < Voff < PKV_MAX):
+                continue
+            if math.floor((Von - PKV_MIN) / float(PKV_STEP)) != math.floor((Voff - PKV_MIN) / float(PKV_STEP)):
+                continue
+            low = True
+            for bb in range(2):
+                for jj in np.nonzero(f[:-1, bb] * f[1:, bb] < 0)[0]:
+                    if bb == b and abs(jj - j) <= 2:
+                        continue
+                    if min(V[jj, bb], V[jj + 1, bb]) <= Voff * 1.001:
+                        low = False
+            for b2, j2 in allmax:
+                if (b2, j2) != (b, j) and G[j2, b2] > gs - 1e-2 * abs(gs) and V[j2, b2] <= Voff * 1.05:
+                    low = False
+            if low:
+                fits[d] = (Von, Voff, ends[0], ends[1])
+        if fits:
+            out.append((b, j, math.exp(lkp), gp, fits))
+    return out
+
+
+def pkh_verify(txt, model, b, kp_d, d, fit):
+    """The case in mpmath: KSweep on PKH_NGRID points, the peak refined, g_s = the double nearest
+    g_p (1 - 10^-d), every crossing.  None when a condition fails, else the case."""
+    par = tuple(D(t) for t in txt)
+    sw = KSweep(par, model, PKH_NGRID)
+    mx = [t for t in sw.ext[b] if t[0] == 'max' and abs(mp.log(t[1] / kp_d)) < 1e-6]
+    if len(mx) != 1:
+        return None
+    _, kp, gp, Xp, _ = mx[0]
+    gs = D(repr(float(gp * (1 - mp.mpf(10) ** -d))))
+    dd = gp - gs
+    if not (gs > 0 and dd > 0):
+        return None
+    cr = sw.crossings(gs)
+    if len(cr) < 2:
+        return None
+    con, coff = cr[0], cr[1]
+    if not (con['branch'] == b and con['onset'] == 1 and con['k'] > kp
+            and coff['branch'] == b and coff['onset'] == 0 and coff['k'] < kp):
+        return None
+    # the double screen found the same pair
+    if abs(con['V'] / fit[0] - 1) > 1e-9 or abs(coff['V'] / fit[1] - 1) > 1e-9:
+        return None
+    cell = pk_cell(con['V'])
+    if not (PKV_MIN < con['V'] < PKV_MAX and pk_cell(coff['V']) == cell and 0 <= cell < PKV_N):
+        return None
+    # clear of both ends of the cell, on the decimal and on the double speed grid
+    Vg = speeds(PKV_N + 1)
+    lo_c, hi_c = mp.mpf('0.05') + cell * PKV_STEP, mp.mpf('0.05') + (cell + 1) * PKV_STEP
+    if not (min(con['V'] - lo_c, con['V'] - mp.mpf(Vg[cell]), hi_c - coff['V'], mp.mpf(Vg[cell + 1]) - coff['V'])
+            > 1e-9):
+        return None
+    if len(cr) > 2 and not cr[2]['V'] - coff['V'] > 1e-6:
+        return None
+    # both branches stable at k_max (mpmath roots at k = 1)
+    for bb in range(2):
+        X1, r = branch_root(mp.mpf(1), sw.Cfun, par, complex(sw.X[0, bb]))
+        assert r < 0.2
+        if not (X1.real > 0 and X1.imag / X1.real < gs):
+            return None
+    assert sw.start_unstable(gs) == 0
+    # the pair agrees with the parabola about the peak
+    curv = d2g(sw, b, mp.log(kp))
+    sep = mp.log(con['k'] / coff['k'])
+    pred = 2 * mp.sqrt(2 * dd / abs(curv))
+    assert curv < 0 and sep > 0 and abs(sep / pred - 1) < 0.05, (txt, d, sep, pred)
+    return dict(txt=txt, model=model, b=b, kp=kp, gp=gp, d=d, gs=gs, cr=cr, cell=cell, sep=sep, curv=curv,
+                worst=sw.worst, width=(coff['V'] - con['V']) / PKV_STEP)
+
+
+def do_pkhump(rows, notes):
+    rng = np.random.default_rng(PKH_SEED)
+    ks = kgrid_dbl(PKH_SCREEN_N)
+    Cd = {m: C_dbl(m, ks) for m in ('exact', 'approx')}
+    left = dict(PKH_QUOTA)
+    cases, drawn, screened, rejected = [], 0, 0, 0
+    for ib in range(PKH_MAXBATCH):
+        if not any(left.values()):
+            break
+        B = PKH_BATCH
+        a = rng.uniform(-0.9, -0.5, B)
+        x = rng.uniform(0.0, 0.6, B)
+        mu = np.exp(rng.uniform(math.log(2), math.log(60), B))
+        r2u = rng.uniform(0.0, 0.6, B)
+        s = rng.uniform(0.3, 1.6, B)
+        txts, pds = [], []
+        for i in range(B):
+            t = ['%.12g' % a[i], '%.12g' % (a[i] + x[i]), '%.12g' % mu[i], None, '%.12g' % s[i]]
+            xx = float(t[1]) - float(t[0])
+            t[3] = '%.12g' % (xx * xx + 0.05 + r2u[i])
+            pd = tuple(float(v) for v in t)
+            assert -0.9 <= pd[0] <= -0.5 and 1 + 2 * pd[0] <= 0 and pd[3] > (pd[1] - pd[0])**2 + 0.05
+            txts.append(t)
+            pds.append(pd)
+        drawn += B
+        # tracking of the whole batch at once (exact C for even, approx for odd draws)
+        keep = [False] * B
+        for m, par0 in (('exact', 0), ('approx', 1)):
+            idx = np.arange(par0, B, 2)
+            P = tuple(np.array([pds[i][q] for i in idx])[:, None] for q in range(5))
+            Xs, worst = vtrack_worst(kroots_dbl(ks[None, :], np.broadcast_to(Cd[m], (len(idx), len(ks))), P))
+            G, V = gvals(Xs, ks)
+            with np.errstate(invalid='ignore'):
+                pk = ((G[:, 1:-1] > G[:, :-2]) & (G[:, 1:-1] >= G[:, 2:]) & (G[:, 1:-1] > 0.5 * PKH_GMIN)
+                      & (V[:, 1:-1] < PKV_MAX)).any(axis=(1, 2))
+            ok = pk & (worst < 0.2) & (Xs[:, 0].real > 0).all(axis=1)
+            for n_, i in enumerate(idx):
+                keep[i] = bool(ok[n_])
+        for i in range(B):
+            model = 'exact' if i % 2 == 0 else 'approx'
+            if not keep[i] or not any(left[(d, model)] for d in (4, 5, 6, 7)):
+                continue
+            screened += 1
+            X, worst = track_dbl(ks, Cd[model], pds[i])
+            if worst >= 0.2:     # the batch prefilter agrees only to rounding
+                continue
+            done = False
+            for b, j, kp_d, gp_d, fits in pkh_screen(model, pds[i], ks, X, [d for d in (4, 5, 6, 7)
+                                                                             if left[(d, model)]]):
+                for d in sorted(fits):
+                    c = pkh_verify(txts[i], model, b, kp_d, d, fits[d])
+                    if c is None:
+                        rejected += 1
+                        continue
+                    c['draw'] = drawn - B + i
+                    cases.append(c)
+                    left[(d, model)] -= 1
+                    done = True
+                    break
+                if done:
+                    break
+    assert not any(left.values()), ('pkhump quotas not filled', left)
+    summary = []
+    for ic, c in enumerate(cases):
+        name = 'ph%02d' % ic
+        c['name'] = name
+        cr = c['cr']
+        for i, r in enumerate(cr):
+            rows.append(['pkhump', name, c['model']] + c['txt'] + [f17(c['gs']), str(len(cr)), str(i),
+                         str(r['branch']), str(r['onset']), fmt(r['V']), fmt(r['Om']), fmt(r['k']),
+                         str(pk_cell(r['V']))])
+        summary.append('#   %s %-6s draw %5d  d = %d  branch %d: k_p = %s, g_p = %s, g_p - g_s = %s; V_on = %s,'
+                       ' V_off - V_on = %.4f cells (cell %d), ln k separation %.3g; %d crossings'
+                       % (name, c['model'], c['draw'], c['d'], c['b'], mp.nstr(c['kp'], 10), mp.nstr(c['gp'], 10),
+                          mp.nstr(c['gp'] - c['gs'], 4), mp.nstr(cr[0]['V'], 10), float(c['width']), c['cell'],
+                          float(c['sep']), len(cr)))
+    notes['pkhump'] = dict(cases=cases, summary=summary, drawn=drawn, screened=screened, rejected=rejected)
+
+
 # ---------------------------------------------------------------- 2. pktable
 def do_pktables(rows, notes):
     # this file's p-k determinant against pk_ref.det_coeffs (the exercise section, g_s = 0)
@@ -1139,6 +1405,35 @@ def header(notes):
           '#   at higher k, and the branch that flutters changes with sigma around it.)',
           '#   Tracking on %d points (worst ratio asserted < 0.2); the label of every crossing is confirmed by an' % COAL_NGRID,
           '#   independent tracking (linear prediction, %d points).' % (2 * COAL_NGRID - 1)] + csum + ['#']
+    # --- pkhump
+    ph = n['pkhump']
+    H += ['# 6. PKHUMP  %d cases (numpy default_rng(%d); %d sections drawn in batches of %d, %d screened in double,'
+          % (len(ph['cases']), PKH_SEED, ph['drawn'], PKH_BATCH, ph['screened']),
+          '#   %d (section, d) candidates of the screen rejected by the mpmath check). Hump modes with the elastic axis at'
+          % ph['rejected'],
+          '#   or ahead of the quarter chord (1 + 2a <= 0: no static divergence) whose onset and offset both lie in one cell',
+          '#   of the p-k default speed grid V_j = 0.05 + j (10 - 0.05)/200, j = 0..200 (cell width 0.04975).',
+          '#   Draws: a U[-0.9, -0.5], x = e - a U[0, 0.6], mu log-uniform [2, 60], r2 = x^2 + 0.05 + U[0, 0.6],',
+          '#   sigma U[0.3, 1.6], each rounded to 12 digits (as printed); C exact for even, approx for odd draws.',
+          '#   A hump: a discrete maximum of g on a branch (%d-point screen) that drops by more than %g max(1, |g_p|)'
+          % (PKH_SCREEN_N, PKH_DROP),
+          '#   on both sides (before the next maximum, the end of the range or a stretch with Re X <= 0), g_p >= %g.'
+          % PKH_GMIN,
+          '#   Tuning: g_s = the double nearest g_p (1 - 10^-d), so (g_p - g_s)/g_p = 10^-d and 0 < g_s < g_p; k_p, g_p',
+          '#   from the mpmath sweep (%d points, findroot on dg/d ln k). Every crossing for k in [0.001, 1] as in' % PKH_NGRID,
+          '#   HUMPPOP. Kept, checked in mpmath: the lowest-speed crossing of all branches is the hump onset and the',
+          '#   second is its offset (so the onset is the first instability, V_on < V_off); 0.05 < V_on < 10; both in',
+          '#   one cell, more than 1e-9 from either end of it (decimal and double grid); a third crossing, if any, more',
+          '#   than 1e-6 above the offset; both branches stable at k_max (Re X > 0 and g < g_s at k = 1); the ln k',
+          '#   separation within 5 % of the parabola\'s 2 sqrt(2 (g_p - g_s)/|d2g/d(ln k)^2|).',
+          '#   Quotas: %d cases for each d in 4..7 and each C model; the search stops when all are filled, and each'
+          % PKH_QUOTA[(4, 'exact')],
+          '#   section gives at most one case (the smallest d with an open quota that fits).',
+          '#   No d = 3: the pair is about V 2 sqrt(2 (g_p - g_s)/|g\'\'|) wide in speed (|dV/d ln k| is about V), so with',
+          '#   |g\'\'| ~ 0.2 to 3 and V ~ 3 to 10 it fits one cell only for g_p - g_s below about 1e-5; 10^-3 g_p needs',
+          '#   a sharp hump with g_p below about 1e-2, and in an exploratory scan (not part of the script) about one',
+          '#   draw in 10^4 to 2 10^4 gave one. d = 4 cases are about one draw in 600.',
+          '#   Cases:'] + ph['summary'] + ['#']
     H += [
         '# ROW KINDS (whitespace separated; token 1 = kind, token 2 = case; nan where stated):',
         '#   pkdiv    case V_D det0 detg       det0/detg = |det[K (1 + i g)/V_D^2 + lim]| / (mu^2 s^2 r2/V_D^4), g = 0 / g_s',
@@ -1160,6 +1455,9 @@ def header(notes):
         '#              (one row per crossing i = 0..n-1 of that (section, peak, d), sorted by V)',
         '#   coalpop  sec a e mu r2 sigma minsep_near unstable_at_kmax n i branch onset V Omega k sep_at_crossing',
         '#              (minsep_near and sep_at_crossing: relative root separation, 6 digits)',
+        '#   pkhump   case C a e mu r2 sigma g_s n i branch onset V Omega k cell',
+        '#              (one row per crossing i = 0..n-1 of the case, sorted by V; cell = floor((V - 0.05)/0.04975),',
+        '#              the cell [V_cell, V_(cell+1)] of the p-k default speed grid; rows i = 0, 1: the hump onset, offset)',
     ]
     return H
 
@@ -1167,7 +1465,7 @@ def header(notes):
 def main():
     t0 = time.time()
     rows, notes, tm = [], {}, []
-    for part in (do_pkjump, do_pktables, do_hump3, do_humppop, do_coalpop):
+    for part in (do_pkjump, do_pktables, do_hump3, do_humppop, do_coalpop, do_pkhump):
         t = time.time()
         part(rows, notes)
         tm.append(time.time() - t)

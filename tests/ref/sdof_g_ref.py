@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """One-DOF pitch flutter with structural damping: reference.
 
-Written from /work/shared/EQUATIONS.md ("Single degree of freedom") with the
+Written from docs/theory.md ("Single degree of freedom") with the
 pitch stiffness K_alpha (1 + i g), as the K-method's available damping:
 
   inertia (1 - X (1 + i g)) + m_a(k) = 0,   X = (w_alpha/w)^2, inertia = mu r2

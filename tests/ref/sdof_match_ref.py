@@ -1,12 +1,12 @@
 #!/usr/bin/python3
 """One-DOF pitch flutter flown at its own Mach number (the text iterates the
 single-DOF solution on M too), an independent mpmath reference for
-flutter_sdof_match_point. From /work/shared/EQUATIONS.md:
+flutter_sdof_match_point. From docs/theory.md:
   mu r2 (1 - (w_a/w)^2) + m_alpha(k) = 0,  mu r2 = I_P/(pi rho b^4)
   Im m_alpha(k_F) = 0;  (w_a/w_F)^2 = 1 + Re m_alpha(k_F)/(mu r2);  V_F = Omega_F/k_F
   m_alpha = 1/8 + a^2 - i(1/2 - a)/k + 2(1/2 + a)C/k^2 + 2i(1/4 - a^2)C/k,
   Prandtl-Glauert: C -> C/beta, beta = sqrt(1 - M^2); exact C(k) = H1/(H1 + i H0).
-Atmosphere: US 1976 (tests/ref/isa_ref.py's model, EQUATIONS.md constants).
+Atmosphere: US 1976 (tests/ref/isa_ref.py's model, docs/theory.md constants).
 Match: M_0 = 0, U = V_F b w_a, M_{n+1} = U/c, to |dM| <= 1e-20.
 Writes tests/data/sdof_match.txt."""
 import os, sys

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Single-degree-of-freedom (pitch only) flutter reference.
 
-Written from /work/shared/EQUATIONS.md ("Single degree of freedom"):
+Written from docs/theory.md ("Single degree of freedom"):
 
   mu r2 (1 - (w_alpha/w)^2) + m_a(k) = 0,   inertia = mu r2 = I_P/(pi rho b^4)
   Im m_a(k_F) = 0 gives k_F;  X = (w_alpha/w_F)^2 = 1 + Re m_a(k_F)/inertia, must be > 0;

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Dimensional steady binary section reference (the text's second section).
 
-Written from /work/shared/EQUATIONS.md ("Steady binary section") and the stability table
-of /work/shared/flutter-notes.txt ("Classification into stability categories"):
+Written from docs/theory.md ("Steady binary section") and the stability table
+of the course notes (docs/theory.md) ("Classification into stability categories"):
 
   m h'' + S_a a'' + K_h h + q S CLa alpha = 0
   S_a h'' + I_P a'' + K_a alpha - 2 q S e b CLa alpha = 0      (S_a = m b x)
