@@ -333,8 +333,12 @@
          crossing it is (Newton on k along that K branch), or by Brent on V,
          and kept only if the decay is zero there; a mode stable at both ends
          of a step but near zero has its K branch searched for a hump inside
-         the step (the K engine's hidden-pair search), so an onset and offset
-         closer than one speed step are found. A mode whose fixed point
+         the step (the K engine's hidden-pair search); and with Theodorsen's
+         aerodynamics the K-method's crossings are found first (one K solve)
+         and every hump narrower than 16 speed steps gets a look at its
+         middle speed, so an onset and offset closer than one speed step are
+         found (modal p-k, whose K solve would cost as much as its sweep,
+         has the first two only). A mode whose fixed point
          merges with another and vanishes, the iteration then taking a root
          already unstable, jumps across zero without a root, and such a jump
          is never reported as flutter. Statuses: OK; NO_FLUTTER; EUNSTABLE if
@@ -2881,6 +2885,39 @@ static int flt_pk_near_zero(const flt_pkmodel *m, double dp, double up, double d
     return fv >= 0.0 || FLUTTER_FABS(fv) < FLUTTER_FABS(curv) * h * h;
 }
 
+/* Landmarks for the p-k sweep where its K branches are cheap (a model with
+   derivatives, two roots: the section): the K-method's crossings over the
+   options' k range, and for every hump narrower than one coarse speed step
+   (an onset and the next crossing of its branch, an offset, closer than
+   FLTI_COARSE grid steps) the speed midway between them, where the mode is
+   unstable however narrow the hump: the sweep looks there. */
+#define FLTI_PK_MARKS 8
+
+FLTI_NOINLINE static int flt_pk_marks(const flt_pkmodel *m, const flt_opts *r, double *marks, int *nmarks)
+{
+    flutter_complex ws[FLTI_KSLOTS * 4];
+    flutter_point pts[2 * FLTI_PK_MARKS];
+    flt_sink w;
+    double wide = (r->v_max - r->v_min) / (double)r->v_points * (double)FLTI_COARSE * m->uref;
+    int st, i, q;
+    *nmarks = 0;
+    if (!m->km || !m->km->deriv || m->km->n > 2) return FLUTTER_OK;
+    flt_sink_init(&w);
+    w.pts = pts;
+    w.cap = 2 * FLTI_PK_MARKS;
+    w.want_all = 1;
+    if ((st = flt_k_solve(m->km, r, &w, ws)) != FLUTTER_OK) return st;
+    for (i = 0; i < w.count && i < w.cap; ++i) {
+        if (!pts[i].onset) continue;
+        for (q = i + 1; q < w.count && q < w.cap; ++q)
+            if (pts[q].branch == pts[i].branch) break;
+        if (q < w.count && q < w.cap && !pts[q].onset && pts[q].speed - pts[i].speed < wide
+            && *nmarks < FLTI_PK_MARKS)
+            marks[(*nmarks)++] = 0.5 * (pts[i].speed + pts[q].speed);
+    }
+    return FLUTTER_OK;
+}
+
 /* The speed sweep of every p-k method: the v_points grid walked
    FLTI_COARSE steps at a time; a doubtful step is halved (down to one grid
    step) and the step grows back after each accepted one. Each step starts
@@ -2897,8 +2934,8 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
                         flt_fvec *vt, double *lost)
 {
     flutter_complex zc[FLTI_NMAX], zt[FLTI_NMAX], zp[FLTI_NMAX], pred[FLTI_NMAX], g[FLTI_NMAX], p;
-    double uc = r->v_min * m->uref, up = 0.0;
-    int n = m->n, i, st, it[FLTI_NMAX], jc = 0, jp = -1, step = FLTI_COARSE, shared;
+    double uc = r->v_min * m->uref, up = 0.0, marks[FLTI_PK_MARKS];
+    int n = m->n, i, st, it[FLTI_NMAX], jc = 0, jp = -1, step = FLTI_COARSE, shared, nmarks = 0, im = 0;
     *lost = HUGE_VAL;
     if (!m->vec) vc = vt = 0;
     for (i = 0; i < n; ++i) {
@@ -2910,9 +2947,32 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
         if (zc[i].re > 0.0) w->unstable_start = 1;
     }
     if (w->unstable_start && !want_all) return FLUTTER_OK;
+    if (!want_all && (st = flt_pk_marks(m, r, marks, &nmarks)) != FLUTTER_OK) return st;
     while (jc < r->v_points) {
         int jt = jc + step < r->v_points ? jc + step : r->v_points;
         double ut = flt_sweep_v(r, jt) * m->uref;
+        while (im < nmarks && marks[im] <= uc) ++im;
+        if (im < nmarks && marks[im] < ut) {
+            /* a narrow hump inside this step: the modes at its middle */
+            double L = marks[im++];
+            for (i = 0; i < n; ++i) {
+                pred[i] = jp >= 0 ? flt_add(zc[i], flt_scale(flt_sub(zc[i], zp[i]), (L - uc) / (uc - up))) : zc[i];
+                g[i] = pred[i].im < 0.0 ? zc[i] : pred[i];
+            }
+            if ((st = flt_pk_trial(m, r, L, g, 1, 0, 0, zt, it, &shared)) != FLUTTER_OK) return st;
+            for (i = 0; i < n && !shared; ++i) {
+                flt_cross x;
+                int found;
+                if (!(zc[i].re < 0.0 && zt[i].re >= 0.0)) continue;
+                if ((st = flt_pk_refine_k(m, r, uc, zc[i].im / uc, L, zt[i].im / L, &x, &found)) != FLUTTER_OK)
+                    return st;
+                if (!found) continue;
+                x.branch = i;
+                x.onset = 1;
+                flt_record(w, &x);
+            }
+            if (w->have_best) return FLUTTER_OK;
+        }
         for (i = 0; i < n; ++i) {
             pred[i] = jp >= 0 ? flt_add(zc[i], flt_scale(flt_sub(zc[i], zp[i]), (ut - uc) / (uc - up))) : zc[i];
             /* start from the extrapolated root: two or three iterations fewer */
@@ -4979,6 +5039,7 @@ FLUTTER_DEF int flutter_altitude_for_mach(const flutter_wing *w, double mach, co
 #undef FLTI_KTMP
 #undef FLTI_SPLIT
 #undef FLTI_KFOUND
+#undef FLTI_PK_MARKS
 #undef FLTI_FOLLOW_DEPTH
 #undef FLTI_K_EXTRAP
 #if defined(__GNUC__) || defined(__clang__)

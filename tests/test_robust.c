@@ -21,7 +21,11 @@
             the section written in modal form; the p-k method's first
             instability (divergence or the lowest onset).
    coalpop  24 sections whose roots come within 0.2 to 0.8 % of each other:
-            every crossing with the branch label continuity gives. */
+            every crossing with the branch label continuity gives.
+   pkhump   26 sections without divergence (1 + 2a <= 0) whose first
+            instability is a hump whose onset and offset lie inside one cell
+            of the p-k method's default speed grid (0.018 to 0.89 of a cell
+            apart): the p-k method must report the onset. */
 
 #define TR_MAXROW 256
 
@@ -145,6 +149,10 @@ static int tr_read_cases(const char *kind, tr_case *cases, int max)
                          cm, &a, &e, &mu, &r2, &sg, &pb, &kp, &gp, &d, &gs, &uns, &n, &i, &x.branch, &x.onset, &x.V,
                          &x.Om, &x.k, &iv);
             if (got != 21) { CHECK(!"robust.txt: a humppop row parses"); continue; }
+        } else if (strcmp(kind, "pkhump") == 0) {
+            got = sscanf(line, "%*s %15s %15s %lf %lf %lf %lf %lf %lf %d %d %d %d %lf %lf %lf %d", name, cm, &a, &e, &mu,
+                         &r2, &sg, &gs, &n, &i, &x.branch, &x.onset, &x.V, &x.Om, &x.k, &iv);
+            if (got != 16) { CHECK(!"robust.txt: a pkhump row parses"); continue; }
         } else {
             strcpy(cm, "exact");
             got = sscanf(line, "%*s %15s %lf %lf %lf %lf %lf %lf %d %d %d %d %d %lf %lf %lf %lf", name, &a, &e, &mu, &r2,
@@ -317,4 +325,5 @@ static void test_robust(void)
     tr_k_cases("hump", 1, 1);
     tr_k_cases("humppop", 1, 1);
     tr_k_cases("coalpop", 1, 1);
+    tr_k_cases("pkhump", 1, 1);
 }

@@ -51,7 +51,10 @@
                                    K-method refinement (2 roots + Brent + 1)
                                    and, if that misses, Brent on V whose
                                    every step (and the final one) is a p-k
-                                   iteration of at most I evaluations.
+                                   iteration of at most I evaluations;
+                                   with Theodorsen's aerodynamics, a K-method
+                                   solve first (its bound) and at most 8
+                                   landmark trials of 4 I.
      flutter_match_point,          at most I inner solves (K-method or
      flutter_sdof_match_point      one-DOF), each starting with the one
                                    evaluation at exactly k_max: the stream
@@ -498,7 +501,9 @@ static void wb_sections(void)
                 wb_reset_cb();
                 wb_start();
                 st = flutter_pk_method(s, &o, &p);
-                wb_check(F_PKM, st, I * (2.0 + 4.0 * A) + 2.0 * (I + 3.0 + I * (I + 1.0)), 0);
+                wb_check(F_PKM, st,
+                         I * (2.0 + 4.0 * A) + 2.0 * (I + 3.0 + I * (I + 1.0)) + 8.0 * 4.0 * I
+                             + (double)(r.N + 1) + WB_K_PER_INTERVAL(r.I) * 2.0 * (double)r.N, 0);
             }
         }
 }

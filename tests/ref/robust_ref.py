@@ -27,7 +27,8 @@ on a fine grid, and every reported number is refined in mpmath (mp.dps = 30,
 theo.C_exact / theo.C_approx, kmethod_ref.branch_root) with findroot; the
 residuals are asserted small.  Cross-checks by import: the p-k determinant
 against pk_ref.det_coeffs, and the approx-C hump case against
-kmethod_ref.track / crossings on their own mpmath grid.  The header of
+kmethod_ref.track / crossings on their own mpmath grid.  The pkhump cases
+are also checked against this file's p-k fixed points.  The header of
 tests/data/robust.txt describes the cases, the findings and every row kind.
 
 Output: tests/data/robust.txt.   Run: /usr/bin/python3 tests/ref/robust_ref.py
@@ -610,7 +611,8 @@ HUMP_DEXP = (2, 3, 4, 5, 6, 7)
 COAL_SEED, COAL_N = 424242, 24
 COAL_NGRID = 20001
 PKH_SEED, PKH_BATCH, PKH_MAXBATCH = 5150423, 500, 80
-PKH_QUOTA = {(d, m): 3 for d in (4, 5, 6, 7) for m in ('exact', 'approx')}   # (d, C): cases
+PKH_QUOTA = {(d, m): (1 if d == 3 else 3) for d in (3, 4, 5, 6, 7) for m in ('exact', 'approx')}  # (d, C): cases
+PKH_D = sorted(set(d for d, m in PKH_QUOTA))
 PKH_SCREEN_N, PKH_NGRID = 1001, 4001
 PKH_GMIN, PKH_DROP = 1e-3, 1.1e-2
 PKV_MIN, PKV_MAX, PKV_N = 0.05, 10.0, 200     # the p-k default speed grid: V_j, j = 0..200
@@ -1130,8 +1132,63 @@ def pkh_verify(txt, model, b, kp_d, d, fit):
     sep = mp.log(con['k'] / coff['k'])
     pred = 2 * mp.sqrt(2 * dd / abs(curv))
     assert curv < 0 and sep > 0 and abs(sep / pred - 1) < 0.05, (txt, d, sep, pred)
+    pkh_check_fine(txt, model, cr, gs)
+    pkc = pkh_check_pk(par, model, gs, con, coff, Vg[cell], Vg[cell + 1])
     return dict(txt=txt, model=model, b=b, kp=kp, gp=gp, d=d, gs=gs, cr=cr, cell=cell, sep=sep, curv=curv,
-                worst=sw.worst, width=(coff['V'] - con['V']) / PKV_STEP)
+                worst=sw.worst, width=(coff['V'] - con['V']) / PKV_STEP, pk=pkc)
+
+
+def pkh_check_fine(txt, model, cr, gs):
+    """Completeness, independently of the extrema: on a 10x finer double grid the sign changes of
+    Im X - g_s Re X (Re X > 0 at both ends) are exactly the grid intervals holding an odd number of
+    the crossings of that branch (a pair inside one interval cancels)."""
+    pd = tuple(float(t) for t in txt)
+    kf = kgrid_dbl(10 * (PKH_NGRID - 1) + 1)
+    X, worst = track_dbl(kf, C_dbl(model, kf), pd)
+    assert worst < 0.2
+    lkf = np.log(kf)
+    dl = (lkf[0] - lkf[-1]) / (len(kf) - 1)
+    for b in range(2):
+        f = X[:, b].imag - float(gs) * X[:, b].real
+        v = X[:, b].real > 0
+        seen = set(int(j) for j in np.nonzero((f[:-1] * f[1:] < 0) & v[:-1] & v[1:])[0])
+        cnt = {}
+        for c in cr:
+            if c['branch'] == b:
+                j = min(int((lkf[0] - float(mp.log(c['k']))) / dl), len(kf) - 2)
+                while kf[j + 1] > c['k']:
+                    j += 1
+                while kf[j] < c['k']:
+                    j -= 1
+                cnt[j] = cnt.get(j, 0) + 1
+        assert seen == set(j for j, n_ in cnt.items() if n_ % 2), (txt, b, sorted(seen), cnt)
+
+
+def pkh_check_pk(par, model, gs, con, coff, Vlo, Vhi):
+    """The same pair seen by the p-k determinant: at V_on and V_off, p = i k is a fixed point
+    (Gamma = 0); halfway between them the hump mode's fixed point is unstable (Gamma > 0); at the two
+    default-grid speeds V_cell, V_(cell+1) that bracket the pair, every fixed point (the from-scratch
+    scan of pk_all_fixed_points) is stable.  Returns (Gamma halfway, largest Gamma at the two speeds)."""
+    Cfun = theo.C_MODELS[model]
+    pd = tuple(float(v) for v in par)
+    for c in (con, coff):
+        d, sc = pk_det_mp(mp.mpc(0, c['k']), c['V'], Cfun, par, gs)
+        assert abs(d) < mp.mpf(10) ** -22 * sc, ('K crossing is no p-k fixed point', c['V'], abs(d) / sc)
+    Vm = (con['V'] + coff['V']) / 2
+    km = (con['k'] + coff['k']) / 2
+    p = pk_newton_dbl(complex(0, float(km)), float(Vm), model, pd, float(gs))
+    assert p is not None
+    pm = pk_refine_mp(p, Vm, Cfun, par, gs)
+    assert con['k'] > mp.im(pm) > coff['k'] and mp.re(pm) > 0, ('hump mode not unstable halfway', pm)
+    worst = -mp.inf
+    for Vg in (Vlo, Vhi):
+        fps = pk_all_fixed_points(Vg, model, pd, float(gs))
+        assert fps
+        for r, q in fps:
+            qm = pk_refine_mp(q, mp.mpf(Vg), Cfun, par, gs)
+            assert mp.re(qm) < 0, ('unstable p-k fixed point at a grid speed', Vg, qm)
+            worst = max(worst, mp.re(qm) * Vg)
+    return Vm * mp.re(pm), worst
 
 
 def do_pkhump(rows, notes):
@@ -1174,15 +1231,14 @@ def do_pkhump(rows, notes):
                 keep[i] = bool(ok[n_])
         for i in range(B):
             model = 'exact' if i % 2 == 0 else 'approx'
-            if not keep[i] or not any(left[(d, model)] for d in (4, 5, 6, 7)):
+            if not keep[i] or not any(left.get((d, model)) for d in PKH_D):
                 continue
             screened += 1
             X, worst = track_dbl(ks, Cd[model], pds[i])
             if worst >= 0.2:     # the batch prefilter agrees only to rounding
                 continue
             done = False
-            for b, j, kp_d, gp_d, fits in pkh_screen(model, pds[i], ks, X, [d for d in (4, 5, 6, 7)
-                                                                             if left[(d, model)]]):
+            for b, j, kp_d, gp_d, fits in pkh_screen(model, pds[i], ks, X, [d for d in PKH_D if left.get((d, model))]):
                 for d in sorted(fits):
                     c = pkh_verify(txts[i], model, b, kp_d, d, fits[d])
                     if c is None:
@@ -1205,11 +1261,13 @@ def do_pkhump(rows, notes):
             rows.append(['pkhump', name, c['model']] + c['txt'] + [f17(c['gs']), str(len(cr)), str(i),
                          str(r['branch']), str(r['onset']), fmt(r['V']), fmt(r['Om']), fmt(r['k']),
                          str(pk_cell(r['V']))])
-        summary.append('#   %s %-6s draw %5d  d = %d  branch %d: k_p = %s, g_p = %s, g_p - g_s = %s; V_on = %s,'
-                       ' V_off - V_on = %.4f cells (cell %d), ln k separation %.3g; %d crossings'
+        summary.append('#   %s %-6s draw %5d, d = %d, branch %d: k_p = %s, g_p = %s, g_p - g_s = %s, %d crossings;'
                        % (name, c['model'], c['draw'], c['d'], c['b'], mp.nstr(c['kp'], 10), mp.nstr(c['gp'], 10),
-                          mp.nstr(c['gp'] - c['gs'], 4), mp.nstr(cr[0]['V'], 10), float(c['width']), c['cell'],
-                          float(c['sep']), len(cr)))
+                          mp.nstr(c['gp'] - c['gs'], 4), len(cr)))
+        summary.append('#        V_on = %s, V_off - V_on = %.4f cells (cell %d), ln k separation %.3g;'
+                       ' p-k Gamma halfway %.3g, at V_cell and V_(cell+1) <= %.3g'
+                       % (mp.nstr(cr[0]['V'], 10), float(c['width']), c['cell'], float(c['sep']), float(c['pk'][0]),
+                          float(c['pk'][1])))
     notes['pkhump'] = dict(cases=cases, summary=summary, drawn=drawn, screened=screened, rejected=rejected)
 
 
@@ -1426,13 +1484,21 @@ def header(notes):
           '#   one cell, more than 1e-9 from either end of it (decimal and double grid); a third crossing, if any, more',
           '#   than 1e-6 above the offset; both branches stable at k_max (Re X > 0 and g < g_s at k = 1); the ln k',
           '#   separation within 5 % of the parabola\'s 2 sqrt(2 (g_p - g_s)/|d2g/d(ln k)^2|).',
-          '#   Quotas: %d cases for each d in 4..7 and each C model; the search stops when all are filled, and each'
-          % PKH_QUOTA[(4, 'exact')],
-          '#   section gives at most one case (the smallest d with an open quota that fits).',
-          '#   No d = 3: the pair is about V 2 sqrt(2 (g_p - g_s)/|g\'\'|) wide in speed (|dV/d ln k| is about V), so with',
-          '#   |g\'\'| ~ 0.2 to 3 and V ~ 3 to 10 it fits one cell only for g_p - g_s below about 1e-5; 10^-3 g_p needs',
-          '#   a sharp hump with g_p below about 1e-2, and in an exploratory scan (not part of the script) about one',
-          '#   draw in 10^4 to 2 10^4 gave one. d = 4 cases are about one draw in 600.',
+          '#   Also asserted for every case: (1) completeness without the extrema: on a %d-point double grid the sign'
+          % (10 * (PKH_NGRID - 1) + 1),
+          '#   changes of Im X - g_s Re X are exactly the intervals holding an odd number of the listed crossings;',
+          '#   (2) the p-k view: at V_on and V_off, p = i k is a root of the p-k determinant (|det| < 1e-22 relative);',
+          '#   halfway between them the hump mode\'s p-k fixed point (mpmath) has Gamma > 0; at the two grid speeds',
+          '#   V_cell and V_(cell+1) (doubles) every p-k fixed point (pk_all_fixed_points, refined in mpmath) has',
+          '#   Gamma < 0. So the p-k damping is negative at every default-grid speed near the hump, and the',
+          '#   instability lives only between two grid speeds.',
+          '#   Quotas (cases per C model): %s;' % ', '.join('d = %d: %d' % (d, PKH_QUOTA[(d, 'exact')]) for d in PKH_D),
+          '#   the search stops when all are filled, and each section gives at most one case (the smallest d with',
+          '#   an open quota that fits).',
+          '#   d = 3 is rare: the pair is about V 2 sqrt(2 (g_p - g_s)/|g\'\'|) wide in speed (|dV/d ln k| is about V),',
+          '#   so with |g\'\'| ~ 0.2 to 3 and V ~ 3 to 10 it fits one cell only for g_p - g_s below about 1e-5, and',
+          '#   10^-3 g_p needs a sharp hump with g_p below about 1e-2: the d = 3 cases are draws %s of the %d.'
+          % (' and '.join(str(c['draw']) for c in ph['cases'] if c['d'] == 3), ph['drawn']),
           '#   Cases:'] + ph['summary'] + ['#']
     H += [
         '# ROW KINDS (whitespace separated; token 1 = kind, token 2 = case; nan where stated):',
