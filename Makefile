@@ -27,11 +27,12 @@ VERSION_MAJOR := $(firstword $(subst ., ,$(VERSION)))
 # make bench / make modal-bench skip it with a message where it is absent.
 PEER_DIR    ?= ../shared/peers/modal
 # make stack: the whole thread stack (bytes) in which the n = 16 modal
-# K-method and modal p-k must still give their answer (bench/stack.c --check).
-STACK_CHECK ?= 65536
+# K-method and modal p-k must still give their answer (bench/stack.c --check;
+# issue 11's target, 24 KB).
+STACK_CHECK ?= 24576
 
 .PHONY: all test run bench examples clean compile-checks install uninstall check-packaging docs reliability \
-        stack modal-bench
+        stack stack-aarch64 modal-bench
 
 all: $(B)/run_tests $(EXAMPLES) $(B)/flutter
 
@@ -132,6 +133,14 @@ $(B)/stack: bench/stack.c bench/goland16_model.h flutter.h | $(B)
 # n = 2 to 16, against the peer in $(PEER_DIR) (bench/modal.c).
 modal-bench: $(B)/modal
 	./$(B)/modal --peer '$(PEER_DIR)' --python '$(PYTHON)'
+
+# The same table on AArch64 under qemu-user (gcc-aarch64-linux-gnu,
+# libc6-dev-arm64-cross, qemu-user), skipped with a message where absent.
+stack-aarch64: | $(B)
+	if command -v aarch64-linux-gnu-gcc >/dev/null && command -v qemu-aarch64 >/dev/null; then \
+	  aarch64-linux-gnu-gcc -std=c99 -O2 -pthread -static -I. bench/stack.c -o $(B)/stack-aarch64 -lm && \
+	  qemu-aarch64 $(B)/stack-aarch64; \
+	else echo "stack-aarch64: needs aarch64-linux-gnu-gcc and qemu-aarch64 (Debian: gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user)"; fi
 
 # Stack high-water mark of every solver at n = 2 and n = FLUTTER_MAX_MODES,
 # then the n = 16 modal solvers in a STACK_CHECK-byte thread (bench/stack.c).

@@ -40,14 +40,16 @@
                         sized by it on the stack at once (16 KB at 16), so
                         their stack grows as its square; the engines' small
                         per-root buffers grow with it linearly. Measured high-
-                        water marks (bench/stack.c, x86-64, gcc -O2), at the
-                        default 16: section K-method 3.8 to 5.9 KB, p-k 5.4 KB,
-                        other section solvers under 4.7 KB; modal K 14.7 KB,
-                        modal p-k 18.0 KB; n = 16 modal K and p-k each run in
-                        a thread whose whole stack is 20 KB and 24 KB. To
-                        lower it, set FLUTTER_MAX_MODES to the largest n you
-                        solve (2 for the section alone); see the README's
-                        stack table.
+                        water marks (bench/stack.c, gcc -O2, x86-64 and
+                        AArch64 within 4 % of each other), at the default 16:
+                        section K-method 3.7 KB, p-k 6.4 KB, other section
+                        solvers under 4.6 KB; modal K 14.6 KB, modal p-k 18.1
+                        KB; at FLUTTER_MAX_MODES 2: section K 3.5 KB, p-k 5.0
+                        KB, modal K and p-k 3.3 KB. n = 16 modal K and p-k each
+                        run in a thread whose whole stack is 20 KB and 24 KB.
+                        To lower it, set FLUTTER_MAX_MODES to the largest n
+                        you solve (2 for the section alone); the README has
+                        the table of every function.
      FLUTTER_MAX_TABLE  most reduced frequencies in a tabulated Q(k) (default 64).
    Set only in the file that defines FLUTTER_IMPLEMENTATION:
      FLUTTER_SQRT, FLUTTER_EXP, FLUTTER_LOG, FLUTTER_FABS, FLUTTER_POW,

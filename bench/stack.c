@@ -344,6 +344,14 @@ int main(int argc, char **argv)
         printf("stack: cannot build the Goland model\n");
         return 2;
     }
+    {
+        /* one warm-up solve on this thread, so that the dynamic linker's
+           first resolution of exp, log, sqrt (lazy binding, on the stack of
+           whichever call comes first) is not charged to the first row */
+        const flutter_section ex = { -0.2, -0.1, 20.0, 0.24, 0.4 };
+        flutter_point wp;
+        (void)flutter_k_method(&ex, NULL, &wp);
+    }
 
     if (argc == 3 && strcmp(argv[1], "--check") == 0) {
         long bytes = parse_bytes(argv[2]);

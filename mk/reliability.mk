@@ -15,6 +15,7 @@
 #   fuzz         libFuzzer + ASan + UBSan over every public function, FUZZ_SECONDS
 #   workbound    aerodynamic evaluations per call within the documented bounds
 #   threads      4 threads against the serial results, bit for bit; also under TSan
+#   stackcheck   the n = 16 modal K and p-k in a 28 KB thread stack (bench/stack.c)
 #   valgrind     the test runner (-O2 -g) under memcheck
 #   check-all    all of the above
 #
@@ -41,9 +42,9 @@ REL      := $(B)/rel
 REL_TESTSRC := tests/run.c tests/test.h $(wildcard tests/test_*.c) examples/goland_model.h
 REL_EXTRA := -Wconversion -Wfloat-equal
 
-.PHONY: portability analyze fuzz fuzz-replay workbound threads valgrind check-all
+.PHONY: portability analyze fuzz fuzz-replay workbound threads stackcheck valgrind check-all
 
-check-all: portability analyze fuzz workbound threads valgrind
+check-all: portability analyze fuzz workbound threads stackcheck valgrind
 
 # ---------------------------------------------------------------------------
 # portability
@@ -254,6 +255,16 @@ $(REL)/threads_tsan: tests/threads.c flutter.h
 threads: $(REL)/threads $(REL)/threads_tsan
 	./$(REL)/threads
 	TSAN_OPTIONS=halt_on_error=1 ./$(REL)/threads_tsan
+
+# The n = 16 modal K-method and p-k in a thread whose whole stack is 28 KB
+# (make stack checks the 24 KB they need today; 4 KB of slack here for CI),
+# the answer bit for bit that of the main thread (bench/stack.c --check).
+$(REL)/stack: bench/stack.c bench/goland16_model.h flutter.h
+	@mkdir -p $(REL)
+	$(CC) -std=c99 -O2 -pthread -I. bench/stack.c -o $@ -lm
+
+stackcheck: $(REL)/stack
+	./$(REL)/stack --check 28672
 
 $(REL)/run_tests_g: $(REL_TESTSRC) flutter.h
 	@mkdir -p $(REL)
