@@ -721,7 +721,7 @@ static unsigned fz_modal_allowed(const fz_modal *u)
 /* One call per input                                                       */
 /* ------------------------------------------------------------------------ */
 
-#define FZ_NFUNCS 31
+#define FZ_NFUNCS 33
 
 static void fz_call(fz_in *f)
 {
@@ -1124,6 +1124,21 @@ static void fz_call(fz_in *f)
         }
         return;
     }
+    case 31: {
+        flutter_point *p;
+        fz_fn = "flutter_divergence";
+        fz_section(f, &s);
+        fz_options(f, &r, FZ_KCAP, FZ_VCAP, FZ_ITCAP, 1);
+        p = fz_u8(f) < 250 ? (flutter_point *)fz_out(sizeof *p, S_OK, 7, "out") : NULL;
+        st = flutter_divergence(&s, r.p, p);
+        fz_status(st, S_OK | S_NF | S_INVAL | (fz_has_cb(&r) ? S_CB : 0));
+        fz_check_regions(st);
+        if (st == FLUTTER_OK) {
+            fz_check_point(p, NULL, 1);
+            FZ_CHECK(p->divergence == 1 && p->freq == 0.0 && p->k == 0.0, "divergence point not marked as one");
+        }
+        return;
+    }
     default:
         break;
     }
@@ -1237,6 +1252,20 @@ static void fz_call(fz_in *f)
                     fz_check_mode(&m[i], &r);
                     if (i > 0) FZ_CHECK(m[i].freq >= m[i - 1].freq, "modal p-k modes not sorted by frequency");
                 }
+            return;
+        }
+        case 32: {
+            flutter_modal_point *p;
+            fz_fn = "flutter_modal_divergence";
+            fz_options(f, &r, kcap, vcap, itcap, 0);
+            p = fz_u8(f) < 250 ? (flutter_modal_point *)fz_out(sizeof *p, S_OK, 0, "out") : NULL;
+            st = flutter_modal_divergence(&u.sys, r.p, p);
+            fz_status(st, S_OK | S_NF | fz_modal_allowed(&u));
+            fz_check_regions(st);
+            if (st == FLUTTER_OK) {
+                fz_check_modal_point(p, n);
+                FZ_CHECK(p->divergence == 1 && p->omega == 0.0 && p->k == 0.0, "modal divergence not marked as one");
+            }
             return;
         }
         default:

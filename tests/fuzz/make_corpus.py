@@ -214,6 +214,10 @@ def seeds():
     S['modal_pk_crossings'] = u8(30) + modal(sec=HUMP) + u8(4) + opts(g=0.002, v=(1.0, 20.0), v_points=40,
                                                                        allow_aero=False) + OUT
     S['modal_bad_n'] = u8(25) + modal(hostile=1) + opts(allow_aero=False) + OUT
+    S['divergence'] = u8(31) + HUMP + opts() + OUT
+    S['divergence_callback'] = u8(31) + HUMP + opts(aero=(0, 0, 0, 0.2)) + OUT
+    S['modal_divergence'] = u8(32) + modal(sec=HUMP) + opts(allow_aero=False) + OUT
+    S['modal_divergence_table'] = u8(32) + modal(table=(12, 15, 0.0, 0.1, 1)) + opts(allow_aero=False) + OUT
     return S
 
 
