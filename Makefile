@@ -53,7 +53,8 @@ $(B)/%: examples/%.c flutter.h examples/goland_model.h | $(B)
 	$(CC) -std=c99 $(WARN) $(CFLAGS) -I. $< -o $@ -lm
 
 # The header in every configuration the brief names: C99 under gcc and clang,
-# C++11, FLUTTER_STATIC, and one implementation linked with a second user file.
+# C++11, FLUTTER_STATIC, and one implementation linked with a second user file;
+# and C89 (gcc, clang), C++98 and tcc, which the header keeps to as well.
 compile-checks: | $(B)
 	printf '#define FLUTTER_IMPLEMENTATION\n#include "flutter.h"\n' > $(B)/impl.c
 	$(CC) -std=c99 $(WARN) -O2 -I. -c $(B)/impl.c -o $(B)/impl_cc.o
@@ -62,6 +63,11 @@ compile-checks: | $(B)
 	$(CC) -std=c99 $(WARN) -O2 -I. -DFLUTTER_STATIC -c $(B)/impl.c -o $(B)/impl_static.o
 	$(CC) -std=c99 $(WARN) -O2 -I. tests/two_tu_main.c $(B)/impl_cc.o -o $(B)/two_tu -lm
 	./$(B)/two_tu
+	$(CC) -std=c89 -pedantic $(WARN) -O2 -I. -c $(B)/impl.c -o $(B)/impl_c89.o
+	if command -v $(CLANG) >/dev/null; then $(CLANG) -std=c89 -pedantic $(WARN) -O2 -I. -c $(B)/impl.c -o $(B)/impl_c89_clang.o; fi
+	$(CXX) -x c++ -std=c++98 $(CXXWARN) -O2 -I. -c $(B)/impl.c -o $(B)/impl_cxx98.o
+	if command -v tcc >/dev/null; then tcc -I. tests/two_tu_main.c $(B)/impl.c -o $(B)/two_tu_tcc -lm && ./$(B)/two_tu_tcc; \
+	else echo "compile-checks: tcc not installed, its build skipped"; fi
 
 # The C tests under the sanitizers, the command-line tool as a user runs it,
 # the quick packaging checks (install, pkg-config, the single-file release),

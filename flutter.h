@@ -1,5 +1,7 @@
 /* flutter.h - v0.7.0 - aeroelastic flutter analysis in one C header.
-   No allocation, no global state, no dependency beyond libm. C99 and C++11.
+   No allocation, no global state, no dependency beyond libm. C89 or later,
+   C++98 or later (tested: C89, C99, C11 under gcc and clang, tcc; C++98,
+   C++11, C++17 under g++ and clang++).
 
    A typical-section wing (plunge h, pitch alpha about an elastic axis) in an
    airstream: the speed and frequency at which it flutters, and how its modes
@@ -56,7 +58,8 @@
      FLUTTER_SIN, FLUTTER_COS
                         the math functions, each a function-like macro taking
                         and returning double; default the <math.h> ones.
-                        <math.h> is still included for HUGE_VAL and NAN.
+                        <math.h> is still included for HUGE_VAL (and NAN
+                        where the compiler has it).
      FLUTTER_ASSERT(c)  internal consistency checks; default assert() from
                         <assert.h>. Define it empty to compile them out. Bad
                         input never reaches an assert: it is FLUTTER_EINVAL.
@@ -502,7 +505,8 @@
                        so modes never share a root. Modal p-k by Rayleigh
                        quotient iteration on the tracked root (n = 10 Goland:
                        23 M instructions, was 374 M), modal K 11 M (was 38 M);
-                       n = 16 solves in a 24 KB thread stack.
+                       n = 16 solves in a 24 KB thread stack. The header
+                       compiles as C89 (a portable NaN) and with tcc.
    0.6.0 (2026-12-15)  Reliability: numbers that would leave the double range
                        are EINVAL (speeds and v_min in [1e-6, 1e6], r2 - x^2 >
                        1e-10 r2, coefficient and polynomial overflow); single
@@ -996,6 +1000,17 @@ static flutter_complex flt_sqrt(flutter_complex z)
     return flt_c(0.5 * FLUTTER_FABS(z.im) / t, z.im < 0.0 ? -t : t);
 }
 static int flt_finite(double x) { return x - x == 0.0; }
+/* A quiet NaN: NAN where <math.h> has it (C99), else infinity minus
+   infinity (C89 has HUGE_VAL), computed at run time. */
+static double flt_nan(void)
+{
+#ifdef NAN
+    return (double)NAN;
+#else
+    volatile double inf = HUGE_VAL;
+    return inf - inf;
+#endif
+}
 static int flt_cfinite(flutter_complex z) { return flt_finite(z.re) && flt_finite(z.im); }
 static int flt_cfinite_all(const flutter_complex *z, int n)
 {
@@ -2147,12 +2162,13 @@ static int flt_kinterval(flt_keng *e, int sp, int sc, int stt, int may_split)
     fd.n = fd.swap = fd.flushed = 0;
     for (b = 0; b < e->m->n; ++b) {
         flutter_complex Yc = flt_kY(e, sc)[b], Yt = flt_kY(e, stt)[b];
+        flutter_complex z = flt_c(0.0, 0.0), dYc, dYt;
         double fc, ft;
         if (!flt_z_valid(Yc) || !flt_z_valid(Yt) || flt_kbeyond(e, Yc, Yt)) continue;
         fc = flt_kf(e, Yc);
         ft = flt_kf(e, Yt);
-        flutter_complex z = flt_c(0.0, 0.0);
-        flutter_complex dYc = e->m->deriv ? flt_kdY(e, sc)[b] : z, dYt = e->m->deriv ? flt_kdY(e, stt)[b] : z;
+        dYc = e->m->deriv ? flt_kdY(e, sc)[b] : z;
+        dYt = e->m->deriv ? flt_kdY(e, stt)[b] : z;
         if ((fc < 0.0) != (ft < 0.0)) {
             if ((st = flt_krefine(e, &fd, b, e->k[sc], Yc, dYc, fc, e->k[stt], Yt, dYt, ft)) != FLUTTER_OK)
                 return st;
@@ -3237,7 +3253,7 @@ static void flt_hankel_pq(double x, double *p0, double *q0, double *p1, double *
 FLUTTER_DEF flutter_complex flutter_theodorsen(double k)
 {
     double j0, j1, y0, y1;
-    if (!(k >= 0.0)) return flt_c((double)NAN, (double)NAN);
+    if (!(k >= 0.0)) return flt_c(flt_nan(), flt_nan());
     /* C = 1 - (pi/2) k + i k (ln(k/2) + gamma) + O(k^2 ln^2 k): below 1e-18
        both corrections are under 1e-16 of |C| = 1, and the series' Y terms
        would overflow for subnormal k */
@@ -3258,7 +3274,7 @@ FLUTTER_DEF flutter_complex flutter_theodorsen(double k)
 
 FLUTTER_DEF flutter_complex flutter_theodorsen_approx(double k)
 {
-    if (!(k >= 0.0)) return flt_c((double)NAN, (double)NAN);
+    if (!(k >= 0.0)) return flt_c(flt_nan(), flt_nan());
     if (!flt_finite(k)) return flt_c(0.5, 0.0);
     if (k > 1e100) {   /* k^2 would overflow: divide through by it */
         double u = 1.0 / k;
