@@ -318,12 +318,115 @@ static void tr_pktable(void)
     }
 }
 
+static void tr_divergence(void);
+
 static void test_robust(void)
 {
+    tr_divergence();
     tr_pkjump();
     tr_pktable();
     tr_k_cases("hump", 1, 1);
     tr_k_cases("humppop", 1, 1);
     tr_k_cases("coalpop", 1, 1);
     tr_k_cases("pkhump", 1, 1);
+}
+
+/* Static divergence against its closed form (docs/theory.md, section 11):
+   V_D = sqrt(mu r2 beta / (1 + 2a)), beta = sqrt(1 - M^2) under
+   Prandtl-Glauert, whatever C model and structural damping; none for
+   1 + 2a <= 0. User aerodynamics (the library's own coefficients through
+   the callback) are extrapolated to k = 0. The modal form of a section
+   (b = 2 m, rho = 1.2, w_alpha = 30 rad/s) gives U_D = V_D b w_alpha, from
+   the callback at k = 0 (tm_sec_Q has Q(0) in closed form) or from a table
+   whose first k is 0; a table without k = 0 is ERANGE. */
+static int tr_coef_cb(void *user, double k, double mach, flutter_complex c[4])
+{
+    const double *a = (const double *)user;
+    flutter_options o;
+    (void)mach;
+    memset(&o, 0, sizeof o);
+    return flutter_coefficients(*a, k, &o, c) != FLUTTER_OK;
+}
+
+static void tr_divergence(void)
+{
+    static const flutter_section secs[4] = { { -0.2, -0.1, 20.0, 0.24, 0.4 }, { 0.2, 0.4, 10.0, 0.15, 1.1 },
+                                             { -0.4, -0.3, 50.0, 0.3, 0.0 }, { 0.0, 0.25, 10.0, 0.3, 0.5 } };
+    static tm_sec_model sm;
+    int i, model;
+    char what[160];
+    for (i = 0; i < 4; ++i)
+        for (model = 0; model < 2; ++model) {
+            const flutter_section *s = &secs[i];
+            double vd = sqrt(s->mu * s->r2 / (1.0 + 2.0 * s->a));
+            flutter_options o;
+            flutter_point p;
+            int st;
+            memset(&o, 0, sizeof o);
+            o.theodorsen = model;
+            st = flutter_divergence(s, &o, &p);
+            if (s->sigma == 0.0) {
+                /* no plunge stiffness: the static determinant vanishes identically */
+                snprintf(what, sizeof what, "divergence section %d, sigma = 0: status %d", i, st);
+                test_report(st == FLUTTER_NO_FLUTTER, __FILE__, __LINE__, what);
+                continue;
+            }
+            snprintf(what, sizeof what, "divergence section %d C %d: V_D", i, model);
+            test_report(st == FLUTTER_OK && p.divergence == 1 && p.onset == 1 && p.freq == 0.0 && p.k == 0.0,
+                        __FILE__, __LINE__, what);
+            if (st == FLUTTER_OK) test_close(p.speed, vd, 1e-14, __FILE__, __LINE__, what);
+            o.compressibility = FLUTTER_PRANDTL_GLAUERT;
+            o.mach = 0.6;
+            o.g = 0.05;
+            st = flutter_divergence(s, &o, &p);
+            snprintf(what, sizeof what, "divergence section %d C %d, M = 0.6, g = 0.05: V_D sqrt(beta)", i, model);
+            test_report(st == FLUTTER_OK, __FILE__, __LINE__, what);
+            if (st == FLUTTER_OK) test_close(p.speed, vd * sqrt(0.8), 1e-14, __FILE__, __LINE__, what);
+            if (model == 0) {
+                double a = s->a;
+                memset(&o, 0, sizeof o);
+                o.aero = tr_coef_cb;
+                o.aero_user = &a;
+                st = flutter_divergence(s, &o, &p);
+                snprintf(what, sizeof what, "divergence section %d through the callback (k -> 0 extrapolated)", i);
+                test_report(st == FLUTTER_OK, __FILE__, __LINE__, what);
+                if (st == FLUTTER_OK) test_close(p.speed, vd, 1e-9, __FILE__, __LINE__, what);
+            }
+            if (model == 0) {
+                static double tk[6];
+                static flutter_complex tq[6 * 4];
+                flutter_modal_point mp;
+                int j;
+                tm_sec_build(&sm, s, FLUTTER_THEODORSEN_EXACT, 2.0, 1.2, 30.0);
+                st = flutter_modal_divergence(&sm.sys, NULL, &mp);
+                snprintf(what, sizeof what, "modal divergence of section %d (callback at k = 0)", i);
+                test_report(st == FLUTTER_OK && mp.divergence == 1 && mp.omega == 0.0, __FILE__, __LINE__, what);
+                if (st == FLUTTER_OK) test_close(mp.speed, vd * 2.0 * 30.0, 1e-12, __FILE__, __LINE__, what);
+                for (j = 0; j < 6; ++j) {
+                    tk[j] = 0.2 * (double)j;
+                    tm_sec_Q(&sm, tk[j], 0.0, &tq[4 * j]);
+                }
+                sm.sys.aero = NULL;
+                sm.sys.table_count = 6;
+                sm.sys.table_k = tk;
+                sm.sys.table_Q = tq;
+                sm.sys.table_interp = FLUTTER_INTERP_LINEAR;
+                st = flutter_modal_divergence(&sm.sys, NULL, &mp);
+                snprintf(what, sizeof what, "modal divergence of section %d (table from k = 0)", i);
+                test_report(st == FLUTTER_OK, __FILE__, __LINE__, what);
+                if (st == FLUTTER_OK) test_close(mp.speed, vd * 2.0 * 30.0, 1e-12, __FILE__, __LINE__, what);
+                sm.sys.table_k = tk + 1;
+                sm.sys.table_Q = tq + 4;
+                sm.sys.table_count = 5;
+                CHECK_STATUS(flutter_modal_divergence(&sm.sys, NULL, &mp), FLUTTER_ERANGE);
+            }
+        }
+    {
+        /* elastic axis ahead of the quarter chord: no divergence */
+        const flutter_section s = { -0.6, -0.4, 20.0, 0.3, 0.5 };
+        flutter_point p;
+        CHECK_STATUS(flutter_divergence(&s, NULL, &p), FLUTTER_NO_FLUTTER);
+        CHECK_STATUS(flutter_divergence(&s, NULL, NULL), FLUTTER_EINVAL);
+        CHECK_STATUS(flutter_divergence(NULL, NULL, &p), FLUTTER_EINVAL);
+    }
 }
