@@ -66,6 +66,8 @@ compile-checks: | $(B)
 	$(CC) -std=c89 -pedantic $(WARN) -O2 -I. -c $(B)/impl.c -o $(B)/impl_c89.o
 	if command -v $(CLANG) >/dev/null; then $(CLANG) -std=c89 -pedantic $(WARN) -O2 -I. -c $(B)/impl.c -o $(B)/impl_c89_clang.o; fi
 	$(CXX) -x c++ -std=c++98 $(CXXWARN) -O2 -I. -c $(B)/impl.c -o $(B)/impl_cxx98.o
+	$(CXX) -std=c++11 -Wall -Wextra -Werror -O2 -I. tests/cxx_user.cpp $(B)/impl_cxx.o -o $(B)/cxx_user -lm
+	./$(B)/cxx_user
 	if command -v tcc >/dev/null; then tcc -I. tests/two_tu_main.c $(B)/impl.c -o $(B)/two_tu_tcc -lm && ./$(B)/two_tu_tcc; \
 	else echo "compile-checks: tcc not installed, its build skipped"; fi
 

@@ -103,7 +103,7 @@
    (a "hump" mode has both).
 
    ===========================================================================
-   OPTIONS (flutter_options; zeroed or NULL means every default)
+   OPTIONS (flutter_options; zeroed, FLUTTER_OPTIONS_INIT or NULL means every default)
    ===========================================================================
      theodorsen       FLUTTER_THEODORSEN_EXACT (0) or _APPROX (the text's rational C(k))
      g                available structural damping, finite (default 0)
@@ -636,6 +636,11 @@ typedef struct flutter_options {
                              Theodorsen in the K, p-k and one-DOF solvers. default: NULL */
     void *aero_user;  /* passed to aero unchanged. default: NULL */
 } flutter_options;
+
+/* Every default, as an initializer that compiles warning-free in C89 to C11
+   and C++98 to C++20 (where "= {0}" draws -Wmissing-field-initializers from
+   g++ -Wextra): flutter_options o = FLUTTER_OPTIONS_INIT; */
+#define FLUTTER_OPTIONS_INIT { 0, 0.0, 0.0, 0.0, 0, 0.0, 0, 0, 0.0, 0.0, 0, 0, 0.0, 0, 0 }
 
 /* A flutter (or divergence) point. */
 typedef struct flutter_point {

@@ -37,7 +37,7 @@ int main(void)
     const flutter_section s = { -0.2, -0.1, 20.0, 0.24, 0.4 };
     static const double ks[NK] = { 0.1, 0.15, 0.2, 0.24, 0.27, 0.29, 0.31, 0.34, 0.4, 0.5, 0.7, 1.0, 1.5 };
     coeff_table t;
-    flutter_options o = { 0 };
+    flutter_options o = FLUTTER_OPTIONS_INIT;
     flutter_point exact, kt, pkt;
     int i;
     for (i = 0; i < NK; ++i) {

@@ -7,7 +7,7 @@
 int main(void)
 {
     flutter_section s = { -0.2, -0.1, 20.0, 0.24, 0.4 };
-    flutter_options o = { 0 };
+    flutter_options o = FLUTTER_OPTIONS_INIT;
     flutter_point f;
     int model, st;
     const char *name[2] = { "exact C(k)      ", "approximate C(k)" };

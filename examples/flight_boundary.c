@@ -12,7 +12,7 @@ int main(void)
     const flutter_wing w = { 1.0, 77.0, 18.48, -0.2, -0.1, 23.6, 59.0 };
     static const double alt[7] = { 0.0, 2000.0, 4000.0, 6000.0, 8000.0, 10000.0, 12000.0 };
     flutter_match m[7], inv;
-    flutter_options o = { 0 };
+    flutter_options o = FLUTTER_OPTIONS_INIT;
     int i, st;
     o.compressibility = FLUTTER_PRANDTL_GLAUERT;
     st = flutter_boundary(&w, alt, 7, &o, m);

@@ -26,7 +26,7 @@ int main(void)
     static const int cases[NCASE][2] = { { 1, 1 }, { 2, 1 }, { 2, 2 }, { 3, 3 }, { 4, 4 }, { 5, 5 } };
     flutter_atmosphere air;
     flutter_modal_point kf[NCASE], pf[NCASE];
-    flutter_options o = { 0 };
+    flutter_options o = FLUTTER_OPTIONS_INIT;
     int c, i, st;
 
     if (flutter_isa(0.0, &air) != FLUTTER_OK) return 1;

@@ -10,7 +10,7 @@
 int main(void)
 {
     flutter_section s = { -0.2, -0.1, 20.0, 0.24, 0.4 };
-    flutter_options o = { 0 };
+    flutter_options o = FLUTTER_OPTIONS_INIT;
     const char *name[2] = { "quasi-steady (C = 1)", "steady" };
     double VD = sqrt(s.mu * s.r2 / (1.0 + 2.0 * s.a));
     int model, j, i, st;

@@ -10,7 +10,7 @@ int main(void)
 {
     const double a[] = { -0.4, -0.5, -0.6, -0.7, -0.8, -0.9, -1.0 };
     const double inertia[] = { 1000.0, 3000.0, 10000.0 };
-    flutter_options o = { 0 };
+    flutter_options o = FLUTTER_OPTIONS_INIT;
     int i, j, m, st;
     for (m = 0; m < 2; ++m) {
         o.theodorsen = m == 0 ? FLUTTER_THEODORSEN_EXACT : FLUTTER_THEODORSEN_APPROX;

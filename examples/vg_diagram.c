@@ -11,7 +11,7 @@
 int main(void)
 {
     flutter_section s = { -0.2, -0.1, 20.0, 0.24, 0.4 };
-    flutter_options o = { 0 };
+    flutter_options o = FLUTTER_OPTIONS_INIT;
     flutter_vg_point rows[ROWS];
     flutter_point f;
     int n, j, b, st;
