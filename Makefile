@@ -49,6 +49,11 @@ $(B)/run_tests_san: $(TESTSRC) flutter.h | $(B)
 $(B)/flutter: $(TOOLSRC) flutter.h | $(B)
 	$(CC) -std=c99 $(WARN) $(CFLAGS) -I. tools/flutter_cli.c tools/plot.c -o $@ -lm
 
+# omp_grid with OpenMP where the compiler has it (it says so when built without).
+OPENMP := $(shell printf 'int main(void){return 0;}' | $(CC) -fopenmp -x c - -o /dev/null 2>/dev/null && echo -fopenmp)
+$(B)/omp_grid: examples/omp_grid.c flutter.h | $(B)
+	$(CC) -std=c99 $(WARN) $(CFLAGS) $(OPENMP) -I. $< -o $@ -lm
+
 $(B)/%: examples/%.c flutter.h examples/goland_model.h | $(B)
 	$(CC) -std=c99 $(WARN) $(CFLAGS) -I. $< -o $@ -lm
 

@@ -42,7 +42,9 @@ int main(void)
 {
     long i, differ = 0;
     double t0, ts, tp;
+#ifdef _OPENMP
     int threads = 1;
+#endif
     t0 = now();
     for (i = 0; i < N; ++i) {
         flutter_section s = grid_section(i);
@@ -64,7 +66,13 @@ int main(void)
     threads = omp_get_max_threads();
 #endif
     for (i = 0; i < N; ++i) differ += speed_serial[i] != speed_parallel[i];
+#ifdef _OPENMP
     printf("%d sections: serial %.3f s (%.2f us each), %d thread(s) %.3f s, speed-up %.2f, %ld results differ\n",
            N, ts, ts / N * 1e6, threads, tp, ts / tp, differ);
+#else
+    printf("%d sections: serial %.3f s (%.2f us each); built without OpenMP, so the second pass ran serially too "
+           "(%.3f s; build with -fopenmp for the parallel one), %ld results differ\n",
+           N, ts, ts / N * 1e6, tp, differ);
+#endif
     return differ != 0;
 }
