@@ -2749,22 +2749,59 @@ static int flt_pkbr_decay(void *user, double u, double *fx)
 }
 
 /* At the p-k flutter point p = ik, which is the K-method's crossing of the
-   available damping. Once the speed sweep brackets a decay sign change
-   between (uc, kc) and (ut, kt), Brent on k along the K branch whose speed
-   is nearest the sweep's finds it with one root per step instead of a p-k
-   iteration per step; the point counts only if it is a root whose speed
-   lies in the step. *found 0: the caller refines on the speed. */
-FLTI_NOINLINE static int flt_pk_refine_k(const flt_pkmodel *m, const flt_opts *r, double uc, double kc, double ut,
-                                         double kt, flt_cross *x, int *found)
+   available damping. Once the speed sweep brackets a mode between (uc, kc)
+   and (ut, kt), the K branch whose speed at each end is nearest the sweep's
+   finds what the step holds with one root per step instead of a p-k
+   iteration per step: where g crosses the available damping on it (the
+   decay changed sign), that crossing (*nx = 1); with hidden set, where it
+   does not but an extremum of g crosses (a hump inside the step), both
+   crossings in speed order, the first an onset (*nx = 2). A point counts
+   only if it is a root whose speed lies in the step; *nx = 0 otherwise, and
+   the caller refines on the speed. */
+static int flt_pk_kcross(flt_keng *e, flt_kbr *br, double a, flutter_complex Ya, flutter_complex dYa, double fa,
+                         double b, flutter_complex Yb, flutter_complex dYb, double fb, double lo, double hi,
+                         double fscale, flt_cross *x, int *ok)
+{
+    const flt_kmodel *km = e->m;
+    double kr, V;
+    int st;
+    *ok = 0;
+    flt_kbr_init(br, e, a, Ya, dYa, b, Yb, dYb);
+    if (km->deriv) {
+        double da, db;
+        br->Y = Ya; br->dY = dYa;
+        da = flt_kbr_df(br);
+        br->Y = Yb; br->dY = dYb;
+        db = flt_kbr_df(br);
+        flt_kbr_init(br, e, a, Ya, dYa, b, Yb, dYb);
+        st = flt_knewton(br, a, fa, da, b, fb, db, e->r->tol, e->r->max_iter, &kr);
+    } else {
+        st = flt_brent(flt_kbr_f, br, a, b, fa, fb, e->r->tol, e->r->max_iter, &kr);
+    }
+    if (st != FLUTTER_OK) return st;
+    if (kr != br->kY && (st = flt_kbr_root(br, kr)) != FLUTTER_OK) return st;
+    if (!flt_z_valid(br->Y) || !flt_is_root(flt_kf(e, br->Y), fa, fb)) return FLUTTER_OK;
+    V = 1.0 / FLUTTER_SQRT(br->Y.re);
+    if (!(V >= lo * (1.0 - 1e-9)) || !(V <= hi * (1.0 + 1e-9))) return FLUTTER_OK;
+    x->speed = V;
+    x->k = kr;
+    x->freq = V * kr * fscale;
+    x->divergence = 0;
+    *ok = 1;
+    return FLUTTER_OK;
+}
+
+FLTI_NOINLINE static int flt_pk_kstep(const flt_pkmodel *m, const flt_opts *r, double uc, double kc, double ut,
+                                      double kt, int hidden, flt_cross x[2], int *nx)
 {
     const flt_kmodel *km = m->km;
-    flutter_complex Y0[FLTI_NMAX], Y1[FLTI_NMAX], dY0[FLTI_NMAX], dY1[FLTI_NMAX], ws[2 * FLTI_NMAX];
+    flutter_complex Y0[FLTI_NMAX], Y1[FLTI_NMAX], dY0[FLTI_NMAX], dY1[FLTI_NMAX], ws[2 * FLTI_NMAX], Yx, dYx;
     flt_keng e;
     flt_sink w;
     flt_kbr br;
-    double f0, f1, kr, V, lo = uc < ut ? uc : ut, hi = uc < ut ? ut : uc, best0 = HUGE_VAL, best1 = HUGE_VAL;
-    int st, i, i0 = -1, i1 = -1;
-    *found = 0;
+    double f0, f1, fx, kx, lo = uc < ut ? uc : ut, hi = uc < ut ? ut : uc, best0 = HUGE_VAL, best1 = HUGE_VAL;
+    int st, i, i0 = -1, i1 = -1, ok;
+    *nx = 0;
     if (!km || !(kc > 0.0) || !(kt > 0.0) || kc == kt) return FLUTTER_OK;
     if ((st = km->roots(km->model, kc, Y0, km->deriv ? dY0 : 0)) != FLUTTER_OK) return st;
     if ((st = km->roots(km->model, kt, Y1, km->deriv ? dY1 : 0)) != FLUTTER_OK) return st;
@@ -2781,63 +2818,14 @@ FLTI_NOINLINE static int flt_pk_refine_k(const flt_pkmodel *m, const flt_opts *r
     e.hump_c = e.hump_t = -1;
     f0 = flt_kf(&e, Y0[i0]);
     f1 = flt_kf(&e, Y1[i1]);
-    if ((f0 < 0.0) == (f1 < 0.0)) return FLUTTER_OK;
     if (!km->deriv) { dY0[i0] = Y0[i0]; dY1[i1] = Y1[i1]; }
-    flt_kbr_init(&br, &e, kc, Y0[i0], dY0[i0], kt, Y1[i1], dY1[i1]);
-    if (km->deriv) {
-        double d0 = (dY0[i0].im * Y0[i0].re - Y0[i0].im * dY0[i0].re) / (Y0[i0].re * Y0[i0].re);
-        double d1 = (dY1[i1].im * Y1[i1].re - Y1[i1].im * dY1[i1].re) / (Y1[i1].re * Y1[i1].re);
-        st = flt_knewton(&br, kc, f0, d0, kt, f1, d1, r->tol, r->max_iter, &kr);
-    } else {
-        st = flt_brent(flt_kbr_f, &br, kc, kt, f0, f1, r->tol, r->max_iter, &kr);
+    if ((f0 < 0.0) != (f1 < 0.0)) {
+        if (hidden) return FLUTTER_OK;   /* a sign change: not hidden */
+        st = flt_pk_kcross(&e, &br, kc, Y0[i0], dY0[i0], f0, kt, Y1[i1], dY1[i1], f1, lo, hi, m->fscale, &x[0], &ok);
+        if (st == FLUTTER_OK && ok) *nx = 1;
+        return st;
     }
-    if (st != FLUTTER_OK) return st;
-    if (kr != br.kY && (st = flt_kbr_root(&br, kr)) != FLUTTER_OK) return st;
-    if (!flt_z_valid(br.Y) || !flt_is_root(flt_kf(&e, br.Y), f0, f1)) return FLUTTER_OK;
-    V = 1.0 / FLUTTER_SQRT(br.Y.re);
-    if (!(V >= lo * (1.0 - 1e-9)) || !(V <= hi * (1.0 + 1e-9))) return FLUTTER_OK;
-    x->speed = V;
-    x->k = kr;
-    x->freq = V * kr * m->fscale;
-    x->divergence = 0;
-    *found = 1;
-    return FLUTTER_OK;
-}
-
-/* A hump of a mode inside one speed step: its decay keeps one sign at both
-   ends but comes near zero. The K branch through the two ends' k (the one
-   whose speed is nearest the sweep's, as above) is searched for an extremum
-   of g that crosses the available damping (with derivatives only where the
-   Hermite test says it may); both crossings, if they lie in the step, are
-   refined and returned in speed order, the first an onset. *nx = 0 or 2. */
-FLTI_NOINLINE static int flt_pk_hidden(const flt_pkmodel *m, const flt_opts *r, double uc, double kc, double ut,
-                                       double kt, flt_cross x[2], int *nx)
-{
-    const flt_kmodel *km = m->km;
-    flutter_complex Y0[FLTI_NMAX], Y1[FLTI_NMAX], dY0[FLTI_NMAX], dY1[FLTI_NMAX], ws[2 * FLTI_NMAX], Yx, dYx;
-    flt_keng e;
-    flt_sink w;
-    flt_kbr br;
-    double f0, f1, fx, kx, s, kr[2], lo = uc < ut ? uc : ut, hi = uc < ut ? ut : uc, best0 = HUGE_VAL, best1 = HUGE_VAL;
-    int st, i, i0 = -1, i1 = -1, q;
-    *nx = 0;
-    if (!km || !(kc > 0.0) || !(kt > 0.0) || kc == kt) return FLUTTER_OK;
-    if ((st = km->roots(km->model, kc, Y0, km->deriv ? dY0 : 0)) != FLUTTER_OK) return st;
-    if ((st = km->roots(km->model, kt, Y1, km->deriv ? dY1 : 0)) != FLUTTER_OK) return st;
-    for (i = 0; i < km->n; ++i) {
-        double d0 = FLUTTER_FABS(Y0[i].re - 1.0 / (uc * uc)), d1 = FLUTTER_FABS(Y1[i].re - 1.0 / (ut * ut));
-        if (flt_z_valid(Y0[i]) && d0 < best0) { best0 = d0; i0 = i; }
-        if (flt_z_valid(Y1[i]) && d1 < best1) { best1 = d1; i1 = i; }
-    }
-    if (i0 < 0 || i1 < 0) return FLUTTER_OK;
-    flt_sink_init(&w);
-    e.m = km; e.r = r; e.w = &w; e.ws = ws; e.stride = 0;
-    e.hump_c = e.hump_t = -1;
-    f0 = flt_kf(&e, Y0[i0]);
-    f1 = flt_kf(&e, Y1[i1]);
-    if ((f0 < 0.0) != (f1 < 0.0)) return FLUTTER_OK;   /* a sign change: not hidden */
-    if (!km->deriv) { dY0[i0] = Y0[i0]; dY1[i1] = Y1[i1]; }
-    flt_kbr_init(&br, &e, kc, Y0[i0], dY0[i0], kt, Y1[i1], dY1[i1]);
+    if (!hidden) return FLUTTER_OK;
     if (km->deriv) {
         double h = kt - kc, d0, d1;
         br.Y = Y0[i0]; br.dY = dY0[i0];
@@ -2845,36 +2833,14 @@ FLTI_NOINLINE static int flt_pk_hidden(const flt_pkmodel *m, const flt_opts *r, 
         br.Y = Y1[i1]; br.dY = dY1[i1];
         d1 = flt_kbr_df(&br) * h;
         if (!flt_hermite_toward(f0, d0, f1, d1)) return FLUTTER_OK;
-        flt_kbr_init(&br, &e, kc, Y0[i0], dY0[i0], kt, Y1[i1], dY1[i1]);
     }
-    s = f0 < 0.0 ? 1.0 : -1.0;
-    if ((st = flt_kextremum(&e, &br, s, &kx, &fx, &Yx, &dYx)) != FLUTTER_OK) return st;
+    flt_kbr_init(&br, &e, kc, Y0[i0], dY0[i0], kt, Y1[i1], dY1[i1]);
+    if ((st = flt_kextremum(&e, &br, f0 < 0.0 ? 1.0 : -1.0, &kx, &fx, &Yx, &dYx)) != FLUTTER_OK) return st;
     if ((fx < 0.0) == (f0 < 0.0)) return FLUTTER_OK;
-    for (q = 0; q < 2; ++q) {
-        double a = q ? kx : kc, b = q ? kt : kx, fa = q ? fx : f0, fb = q ? f1 : fx, V;
-        flutter_complex Ya = q ? Yx : Y0[i0], Yb = q ? Y1[i1] : Yx, dYa = q ? dYx : dY0[i0], dYb = q ? dY1[i1] : dYx;
-        flt_kbr_init(&br, &e, a, Ya, dYa, b, Yb, dYb);
-        if (km->deriv) {
-            double da, db;
-            br.Y = Ya; br.dY = dYa;
-            da = flt_kbr_df(&br);
-            br.Y = Yb; br.dY = dYb;
-            db = flt_kbr_df(&br);
-            flt_kbr_init(&br, &e, a, Ya, dYa, b, Yb, dYb);
-            st = flt_knewton(&br, a, fa, da, b, fb, db, r->tol, r->max_iter, &kr[q]);
-        } else {
-            st = flt_brent(flt_kbr_f, &br, a, b, fa, fb, r->tol, r->max_iter, &kr[q]);
-        }
-        if (st != FLUTTER_OK) return st;
-        if (kr[q] != br.kY && (st = flt_kbr_root(&br, kr[q])) != FLUTTER_OK) return st;
-        if (!flt_z_valid(br.Y) || !flt_is_root(flt_kf(&e, br.Y), fa, fb)) return FLUTTER_OK;
-        V = 1.0 / FLUTTER_SQRT(br.Y.re);
-        if (!(V >= lo * (1.0 - 1e-9)) || !(V <= hi * (1.0 + 1e-9))) return FLUTTER_OK;
-        x[q].speed = V;
-        x[q].k = kr[q];
-        x[q].freq = V * kr[q] * m->fscale;
-        x[q].divergence = 0;
-    }
+    st = flt_pk_kcross(&e, &br, kc, Y0[i0], dY0[i0], f0, kx, Yx, dYx, fx, lo, hi, m->fscale, &x[0], &ok);
+    if (st != FLUTTER_OK || !ok) return st;
+    st = flt_pk_kcross(&e, &br, kx, Yx, dYx, fx, kt, Y1[i1], dY1[i1], f1, lo, hi, m->fscale, &x[1], &ok);
+    if (st != FLUTTER_OK || !ok) return st;
     if (x[1].speed < x[0].speed) {
         flt_cross t = x[0];
         x[0] = x[1];
@@ -2984,15 +2950,15 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
             }
             if ((st = flt_pk_trial(m, r, L, g, 1, 0, 0, zt, it, &shared)) != FLUTTER_OK) return st;
             for (i = 0; i < n && !shared; ++i) {
-                flt_cross x;
+                flt_cross xm[2];
                 int found;
                 if (!(zc[i].re < 0.0 && zt[i].re >= 0.0)) continue;
-                if ((st = flt_pk_refine_k(m, r, uc, zc[i].im / uc, L, zt[i].im / L, &x, &found)) != FLUTTER_OK)
+                if ((st = flt_pk_kstep(m, r, uc, zc[i].im / uc, L, zt[i].im / L, 0, xm, &found)) != FLUTTER_OK)
                     return st;
                 if (!found) continue;
-                x.branch = i;
-                x.onset = 1;
-                flt_record(w, &x);
+                xm[0].branch = i;
+                xm[0].onset = 1;
+                flt_record(w, &xm[0]);
             }
             if (w->have_best) return FLUTTER_OK;
         }
@@ -3017,7 +2983,7 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
             double dc = zc[i].re, dt = zt[i].re;
             if ((dc < 0.0) == (dt < 0.0) && dc < 0.0 && flt_pk_near_zero(m, jp >= 0 ? zp[i].re : 1.0, up, dc, uc, dt, ut)) {
                 /* stable at both ends, near zero: a hump inside the step? */
-                st = flt_pk_hidden(m, r, uc, zc[i].im / uc, ut, zt[i].im / ut, xh, &nh);
+                st = flt_pk_kstep(m, r, uc, zc[i].im / uc, ut, zt[i].im / ut, 1, xh, &nh);
                 if (st != FLUTTER_OK) return st;
                 for (q = 0; q < nh; ++q) {
                     if (!xh[q].onset && !want_all) continue;
@@ -3027,8 +2993,9 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
                 continue;
             }
             if (!onset && !(want_all && zc[i].re >= 0.0 && zt[i].re < 0.0)) continue;
-            if ((st = flt_pk_refine_k(m, r, uc, zc[i].im / uc, ut, zt[i].im / ut, &x, &found)) != FLUTTER_OK)
+            if ((st = flt_pk_kstep(m, r, uc, zc[i].im / uc, ut, zt[i].im / ut, 0, xh, &found)) != FLUTTER_OK)
                 return st;
+            x = xh[0];
             if (!found) {
                 flt_pkbr b;
                 double ur, dr;
