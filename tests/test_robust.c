@@ -25,7 +25,9 @@
    pkhump   26 sections without divergence (1 + 2a <= 0) whose first
             instability is a hump whose onset and offset lie inside one cell
             of the p-k method's default speed grid (0.018 to 0.89 of a cell
-            apart): the p-k method must report the onset. */
+            apart): the p-k method must report the onset, and so must the
+            modal p-k method on the section in modal form, its speed grid
+            set to the same speeds. */
 
 #define TR_MAXROW 256
 
@@ -117,9 +119,20 @@ static void tr_check_pk_first(const tr_case *c)
         test_report(st == FLUTTER_OK && p.divergence == 1 && fabs(p.speed - vd) <= 1e-12 * vd, __FILE__, __LINE__,
                     what);
     } else if (vf <= 10.0) {
+        static tm_sec_model sm;
+        flutter_modal_point mp;
+        flutter_options om;
         snprintf(what, sizeof what, "p-k %.15s: status %d V %.17g divergence %d, K-method lowest onset %.17g", c->name, st,
                  st == FLUTTER_OK ? p.speed : 0.0, st == FLUTTER_OK ? p.divergence : -1, vf);
         test_report(st == FLUTTER_OK && !p.divergence && fabs(p.speed - vf) <= 1e-9 * vf, __FILE__, __LINE__, what);
+        tm_sec_build(&sm, &c->s, c->model, 1.0, 1.0, 1.0);
+        om = o;
+        om.v_min = 0.05 / tm_omega1(&c->s);
+        om.v_max = 10.0 / tm_omega1(&c->s);
+        st = flutter_modal_pk_method(&sm.sys, &om, &mp);
+        snprintf(what, sizeof what, "modal p-k %.15s: status %d U %.17g, K-method lowest onset %.17g", c->name, st,
+                 st == FLUTTER_OK ? mp.speed : 0.0, vf);
+        test_report(st == FLUTTER_OK && !mp.divergence && fabs(mp.speed - vf) <= 1e-9 * vf, __FILE__, __LINE__, what);
     }
 }
 
