@@ -1684,7 +1684,7 @@ FLTI_NOINLINE static void flt_assign_n(int n, const flutter_complex *p, flutter_
     } else {
         for (i = 0; i < n; ++i) used_p[i] = used_z[i] = 0;
         for (step = 0; step < n; ++step) {
-            int bi = 0, bj = 0;
+            int bi = -1, bj = -1;
             double best = HUGE_VAL;
             for (i = 0; i < n; ++i) {
                 if (used_p[i]) continue;
@@ -1692,7 +1692,9 @@ FLTI_NOINLINE static void flt_assign_n(int n, const flutter_complex *p, flutter_
                     double d;
                     if (used_z[j]) continue;
                     d = flt_abs2(flt_sub(p[i], z[j]));
-                    if (!(d >= best)) { best = d; bi = i; bj = j; }
+                    /* the first free pair stands in for distances that
+                       overflow to infinity (a hostile system) */
+                    if (bi < 0 || !(d >= best)) { best = d; bi = i; bj = j; }
                 }
             }
             used_p[bi] = used_z[bj] = 1;
@@ -1839,7 +1841,7 @@ static int flt_kbr_root(flt_kbr *b, double k)
     }
     for (i = 0; i < e->m->n; ++i) {
         double d = flt_abs2(flt_sub(Y[i], ref));
-        if (!(d >= best)) {
+        if (i == 0 || !(d >= best)) {   /* the first root where every distance overflows */
             best = d;
             b->Y = Y[i];
             b->dY = e->m->deriv ? flt_kdY(e, FLTI_KTMP)[i] : flt_c(0.0, 0.0);

@@ -11,6 +11,7 @@ few hostile ones, and mutates from there.
     python3 tests/fuzz/make_corpus.py [OUTDIR]
 """
 import os
+import base64
 import struct
 import sys
 
@@ -214,6 +215,9 @@ def seeds():
     S['modal_pk_crossings'] = u8(30) + modal(sec=HUMP) + u8(4) + opts(g=0.002, v=(1.0, 20.0), v_points=40,
                                                                        allow_aero=False) + OUT
     S['modal_bad_n'] = u8(25) + modal(hostile=1) + opts(allow_aero=False) + OUT
+    # fuzz finding of 0.7.0: a modal system whose root distances overflow to
+    # infinity left the many-root assignment with an unset index (fixed)
+    S['regress_assign_overflow'] = base64.b64decode('GcgP8JqZmZmZmcm/8JqZmZmZmbk/8PCamZmZmZm5v/AAAAA/8PC4HoXrUbjOP/CamZmZmWGZ2T/wAAAAAAAA8D/wAAAAAAAA8D/wAAAAAAAA8D/wmpmZmZmZqT8AAAAAAAAAAgAAAAAuAAAACwAABPAimZmZmVG4zj/wmj8AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA8AAAAAAAAgAAAMIAlgAAlgCWAAAAIpmZmQ==')
     S['divergence'] = u8(31) + HUMP + opts() + OUT
     S['divergence_callback'] = u8(31) + HUMP + opts(aero=(0, 0, 0, 0.2)) + OUT
     S['modal_divergence'] = u8(32) + modal(sec=HUMP) + opts(allow_aero=False) + OUT
