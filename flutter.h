@@ -1682,7 +1682,10 @@ FLTI_NOINLINE static void flt_assign_n(int n, const flutter_complex *p, flutter_
             src[j] = t;
         }
     } else {
-        for (i = 0; i < n; ++i) used_p[i] = used_z[i] = 0;
+        for (i = 0; i < n; ++i) {
+            used_p[i] = used_z[i] = 0;
+            src[i] = i;
+        }
         for (step = 0; step < n; ++step) {
             int bi = -1, bj = -1;
             double best = HUGE_VAL;
@@ -1697,6 +1700,7 @@ FLTI_NOINLINE static void flt_assign_n(int n, const flutter_complex *p, flutter_
                     if (bi < 0 || !(d >= best)) { best = d; bi = i; bj = j; }
                 }
             }
+            if (bi < 0 || bj < 0) break;   /* cannot happen: step < n leaves a free pair */
             used_p[bi] = used_z[bj] = 1;
             src[bi] = bj;
         }
