@@ -38,8 +38,14 @@
 #define GOLAND_GJ    0.987e6    /* N m^2 */
 #define GOLAND_PI    3.14159265358979323846
 
+/* the most bending and torsion shapes (a program may raise them before the
+   include: bench/goland16_model.h, for n = 16) */
+#ifndef GOLAND_MAXB
 #define GOLAND_MAXB 5
+#endif
+#ifndef GOLAND_MAXT
 #define GOLAND_MAXT 5
+#endif
 #define GOLAND_MAXN (GOLAND_MAXB + GOLAND_MAXT)
 #define GOLAND_NQ   32          /* Gauss-Legendre points on the span */
 
