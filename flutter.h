@@ -157,7 +157,8 @@
      FLUTTER_NO_FLUTTER   1   no instability in the range searched
      FLUTTER_EINVAL      -1   bad input: a NULL pointer, a NaN or infinite field,
                               a value out of its documented range
-     FLUTTER_ENOCONV     -2   an iteration reached its cap without converging
+     FLUTTER_ENOCONV     -2   an iteration reached its cap without converging, or
+                              a p-k mode could not be followed (flutter_pk_method)
      FLUTTER_ESIZE       -3   a caller buffer is too small; *count holds the size needed
      FLUTTER_ECALLBACK   -4   a user callback failed or returned a non-finite value
      FLUTTER_ESUPERSONIC -5   the flutter Mach number reached 1 in a match point
@@ -2235,7 +2236,8 @@ static int flt_kclose(int n, const flutter_complex *Y)
     return 0;
 }
 
-/* Solvers: every FLTI_COARSE-th grid point, an interval bisected (down to
+/* Solvers: every FLTI_COARSE-th grid point (every 2 FLTI_COARSE-th with
+   derivatives, whose Hermite prediction reaches that far), an interval bisected (down to
    one grid step) while flt_kdoubtful; pending far ends wait in slots, so
    no grid point is evaluated twice. The crossings found are those of the
    whole grid, and the hidden pairs inside its intervals. */
