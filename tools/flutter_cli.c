@@ -1153,6 +1153,26 @@ static void print_point(const section *sec, const flutter_point *p, const char *
     if (sec->dim) print_dim(sec, p->speed, p->freq, p->divergence);
 }
 
+/* Which instability comes first: the static divergence (flutter_divergence)
+   against the flutter point f (NULL: none found). The K-method cannot see
+   divergence, so its summary says so here; a p-k summary whose answer is
+   the divergence has printed it already and does not call this. */
+static void print_first_instability(const section *sec, const flutter_options *o, const flutter_point *f)
+{
+    flutter_point d;
+    if (flutter_divergence(&sec->s, o, &d) != FLUTTER_OK) {
+        if (f) printf("First instability: flutter (the section does not diverge)\n");
+        return;
+    }
+    if (!f || d.speed < f->speed) {
+        printf("First instability: DIVERGENCE at V_D = %.6f (static, flutter_divergence)%s\n", d.speed,
+               f ? ", before the flutter speed above" : "");
+        if (sec->dim) printf("  %-9s = %-14.6g divergence speed, m/s\n", "U_D", d.speed * sec->vref);
+    } else {
+        printf("First instability: flutter; static divergence follows at V_D = %.6f\n", d.speed);
+    }
+}
+
 static void say_wrote(const cli *c, int id, const char *what)
 {
     if (c->set[id] && summary_on(c) && strcmp(c->text[id], "-") != 0) printf("wrote %s (%s)\n", c->text[id], what);
@@ -1531,6 +1551,7 @@ static int run_k(const cli *c)
         } else {
             printf("No flutter: no branch's g rises through g = %g for k in [%g, %g]\n", o.g, o.k_min, o.k_max);
         }
+        print_first_instability(&sec, &o, have ? &f : NULL);
         if (nc > 0) {
             printf("Crossings of g = %g (%d):\n", o.g, nc);
             for (j = 0; j < nc; ++j) {
@@ -1700,6 +1721,7 @@ static int run_pk(const cli *c)
         } else {
             printf("No flutter: no mode's decay rate turns positive for V in [%g, %g]\n", o.v_min, o.v_max);
         }
+        if (!(have && f.divergence)) print_first_instability(&sec, &o, have ? &f : NULL);
         if (have_at) {
             printf("Modes at V = %g (flutter_pk, sorted by frequency):\n", c->num[O_SPEED] / sec.vref);
             for (i = 0; i < 2; ++i)

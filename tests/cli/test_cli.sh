@@ -84,6 +84,15 @@ expect_out "offset" "k --g 0.03 lists the offset"
 run k --a 0.2 --e 0.4 --mu 10 --r2 0.15 --sigma 1.1 --g 0.002
 read -r V O K <<<"$(kref hump_mu10 exact 0.002)"
 expect_field V_F "$V" 1e-6 0 "k hump_mu10 vs kmethod.txt"
+# divergence before flutter (issue 12): V_D = sqrt(mu r2 / (1 + 2a)) = sqrt(1.5/1.4) = 1.035098,
+# below the K-method's V_F = 1.682794; the K summary says which comes first, the
+# p-k summary answers with the divergence
+run k --a 0.2 --e 0.4 --mu 10 --r2 0.15 --sigma 1.1
+expect_out "First instability: DIVERGENCE at V_D = 1.035098" "k summary marks divergence first"
+run pk --a 0.2 --e 0.4 --mu 10 --r2 0.15 --sigma 1.1
+expect_field V_D 1.0350983390135313 1e-6 0 "pk answers with the divergence"
+run k "${EX[@]}"
+expect_out "First instability: flutter; static divergence follows at V_D = 2.828427" "k summary: flutter first"
 # no flutter: exit 1, said plainly
 run k --a -0.3 --e -0.4 --mu 10 --r2 0.25 --sigma 0.6
 expect_rc 1 "k no flutter"
