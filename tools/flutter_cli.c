@@ -2093,7 +2093,13 @@ static int run_steady(const cli *c)
 static void jw_match(jw *w, const flutter_match *m)
 {
     jw_open(w, '{', 0);
-    jw_ks(w, "status", m->status == FLUTTER_OK ? "flutter" : "no flutter");
+    /* each row its own status: the library's code and text where a row
+       failed for another reason than "no flutter" (e.g. supersonic) */
+    jw_ks(w, "status", m->status == FLUTTER_OK ? "flutter" : m->status == FLUTTER_NO_FLUTTER ? "no flutter" : "failed");
+    if (m->status != FLUTTER_OK && m->status != FLUTTER_NO_FLUTTER) {
+        jw_kn(w, "status_code", (double)m->status);
+        jw_ks(w, "error", flutter_strerror(m->status));
+    }
     jw_kn(w, "altitude_m", m->altitude);
     if (m->status == FLUTTER_OK) {
         jw_kn(w, "tas_ms", m->speed);
@@ -2194,6 +2200,10 @@ static int run_match(const cli *c)
     }
     for (i = 0; i < n; ++i) if (out[i].status == FLUTTER_OK) any = 1;
     code = any ? EXIT_FLUTTER_OK : EXIT_NO_FLUTTER;
+    /* a boundary row that failed (not "no flutter") makes the exit status a
+       solver error, whatever the other rows found */
+    for (i = 0; i < n && mode == 1; ++i)
+        if (out[i].status != FLUTTER_OK && out[i].status != FLUTTER_NO_FLUTTER) code = EXIT_SOLVER;
 
     memset(&t, 0, sizeof t);
     table_add_col(&t, "altitude_m"); table_add_col(&t, "status"); table_add_col(&t, "TAS_ms"); table_add_col(&t, "EAS_ms");
@@ -2277,8 +2287,10 @@ static int run_match(const cli *c)
                 if (m->status == FLUTTER_OK)
                     printf("  %10g %12.6g %12.6g %9.5f %12.6g %9.6f %9.5g %5d\n", m->altitude, m->speed, m->eas, m->mach,
                            m->omega, m->k, m->mu, m->iterations);
-                else
+                else if (m->status == FLUTTER_NO_FLUTTER)
                     printf("  %10g  no flutter in the range searched\n", m->altitude);
+                else
+                    printf("  %10g  failed: %s (status %d)\n", m->altitude, flutter_strerror(m->status), m->status);
             }
         } else if (one.status == FLUTTER_OK) {
             if (mode == 2) printf("Altitude where the match point's TAS is %g m/s (flutter_altitude_for_speed):\n", c->num[O_TAS]);

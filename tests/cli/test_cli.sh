@@ -164,6 +164,14 @@ ok
 run match --case examples/wing_a.case --altitudes 0,3000,6000 --compressibility pg
 expect_rc 0 "match --altitudes"
 expect_out "Flutter boundary (3 altitudes)" "boundary table"
+# a boundary row carries its own status text, and a failed row is exit 3 (issue 12):
+# at 40 km the match point's Mach number reaches 1
+run match --case examples/wing_a.case --altitudes 40000
+expect_rc 3 "match --altitudes 40000: a failed row"
+expect_out "failed: flutter Mach number at or above 1" "match --altitudes 40000 row text"
+run match --case examples/wing_a.case --compressibility pg --altitudes 25000,40000 --json
+if grep -q '"status": "failed"' "$T/out" && grep -q '"status_code": -7' "$T/out"; then ok
+else bad "match --json boundary rows: their own status and code"; fi
 # pitch only, dimensional: inertia I_p/(pi rho_0 b^4) = 1000 at sea level, as in sdof.txt
 Ip=$(awk 'BEGIN { printf "%.17g", 1000 * atan2(0, -1) * 101325 / (287.05287 * 288.15) }')
 V=$(awk '$1 == "exact" && $2 == "-0.8" && $3 == "1000" && $12 == 1 { print $11 }' tests/data/sdof.txt)
