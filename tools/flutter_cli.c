@@ -821,7 +821,7 @@ static FILE *open_out(const char *path, const char *origin)
 static void close_out(FILE *f, const char *path, const char *origin)
 {
     if (f == stdout) {
-        fflush(f);
+        if (fflush(f) != 0 || ferror(f)) die(EXIT_USAGE, "%s: error writing standard output", origin);
         return;
     }
     if (ferror(f) | fclose(f)) die(EXIT_USAGE, "%s: error writing '%s'", origin, path);
@@ -2337,12 +2337,22 @@ int main(int argc, char **argv)
     parse_args(&c, argc, argv, 0);
     parse_args(&c, argc, argv, 1);
     check_outputs(&c);
-    switch (c.method) {
-    case M_K: return run_k(&c);
-    case M_PK: return run_pk(&c);
-    case M_P: return run_p(&c);
-    case M_SDOF: return run_sdof(&c);
-    case M_STEADY: return run_steady(&c);
-    default: return run_match(&c);
+    {
+        int code;
+        switch (c.method) {
+        case M_K: code = run_k(&c); break;
+        case M_PK: code = run_pk(&c); break;
+        case M_P: code = run_p(&c); break;
+        case M_SDOF: code = run_sdof(&c); break;
+        case M_STEADY: code = run_steady(&c); break;
+        default: code = run_match(&c); break;
+        }
+        /* the summary, --json or --csv - on a full disk or a closed pipe
+           is an error, not a success with nothing written */
+        if (fflush(stdout) != 0 || ferror(stdout)) {
+            fprintf(stderr, "flutter: error writing standard output\n");
+            return EXIT_USAGE;
+        }
+        return code;
     }
 }

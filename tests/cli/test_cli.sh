@@ -93,6 +93,15 @@ run pk --a 0.2 --e 0.4 --mu 10 --r2 0.15 --sigma 1.1
 expect_field V_D 1.0350983390135313 1e-6 0 "pk answers with the divergence"
 run k "${EX[@]}"
 expect_out "First instability: flutter; static divergence follows at V_D = 2.828427" "k summary: flutter first"
+# a failed write to standard output is exit 2 with a message (issue 12)
+if [ -w /dev/full ]; then
+  for args in "--json" "" "--csv -"; do
+    # shellcheck disable=SC2086
+    "$bin" k "${EX[@]}" $args >/dev/full 2>"$T/err"; rc=$?
+    if [ "$rc" = 2 ] && grep -q "error writing standard output" "$T/err"; then ok
+    else bad "k ${args:-(summary)} > /dev/full: exit $rc, want 2 with a message"; fi
+  done
+fi
 # no flutter: exit 1, said plainly
 run k --a -0.3 --e -0.4 --mu 10 --r2 0.25 --sigma 0.6
 expect_rc 1 "k no flutter"
