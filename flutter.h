@@ -1792,10 +1792,36 @@ static double flt_kf(const flt_keng *e, flutter_complex Y)
     return flt_z_valid(Y) ? Y.im / Y.re - e->m->g : 0.0;
 }
 
+/* dg/dk of a root Y with its derivative dY, g = Im Y / Re Y */
+static double flt_gdk(flutter_complex Y, flutter_complex dY)
+{
+    return (dY.im * Y.re - Y.im * dY.re) / (Y.re * Y.re);
+}
+
 /* d(g)/dj along the grid index j (k = k_max e^(j log_k_step)) */
 static double flt_kdf(const flt_keng *e, double k, flutter_complex Y, flutter_complex dY)
 {
-    return (dY.im * Y.re - Y.im * dY.re) / (Y.re * Y.re) * k * e->r->log_k_step;
+    return flt_gdk(Y, dY) * k * e->r->log_k_step;
+}
+
+/* A root in X = Y / k^2, nearly constant along a branch of nearly constant
+   frequency, and its derivative times s (s: dk per unit of the variable
+   that interpolates): dX = (dY/dk - 2 Y/k) s / k^2. */
+static void flt_kx(flutter_complex Y, flutter_complex dY, double k, double s, flutter_complex *X, flutter_complex *dX)
+{
+    double ik2 = 1.0 / (k * k);
+    *X = flt_scale(Y, ik2);
+    *dX = flt_scale(flt_sub(dY, flt_scale(Y, 2.0 / k)), s * ik2);
+}
+
+/* The cubic Hermite interpolant through (0, X0, dX0) and (1, X1, dX1) at t
+   (beyond 1 it extrapolates). */
+static flutter_complex flt_hermite(double t, flutter_complex X0, flutter_complex dX0, flutter_complex X1,
+                                   flutter_complex dX1)
+{
+    double h00 = (2.0 * t - 3.0) * t * t + 1.0, h10 = ((t - 2.0) * t + 1.0) * t;
+    double h01 = (3.0 - 2.0 * t) * t * t, h11 = (t - 1.0) * t * t;
+    return flt_add(flt_add(flt_scale(X0, h00), flt_scale(dX0, h10)), flt_add(flt_scale(X1, h01), flt_scale(dX1, h11)));
 }
 
 /* The root of one branch inside a bracket: the one nearest the straight
@@ -1821,11 +1847,8 @@ static void flt_kbr_init(flt_kbr *b, flt_keng *e, double k0, flutter_complex Y0,
     b->Y = Y1; b->dY = dY1; b->kY = k1;
     b->hermite = e->m->deriv;
     if (b->hermite) {
-        double h = k1 - k0;
-        b->X0 = flt_scale(Y0, 1.0 / (k0 * k0));
-        b->X1 = flt_scale(Y1, 1.0 / (k1 * k1));
-        b->dX0 = flt_scale(flt_sub(dY0, flt_scale(Y0, 2.0 / k0)), h / (k0 * k0));
-        b->dX1 = flt_scale(flt_sub(dY1, flt_scale(Y1, 2.0 / k1)), h / (k1 * k1));
+        flt_kx(Y0, dY0, k0, k1 - k0, &b->X0, &b->dX0);
+        flt_kx(Y1, dY1, k1, k1 - k0, &b->X1, &b->dX1);
     }
 }
 
@@ -1837,10 +1860,7 @@ static int flt_kbr_root(flt_kbr *b, double k)
     int i, st = e->m->roots(e->m->model, k, Y, flt_kdY(e, FLTI_KTMP));
     if (st != FLUTTER_OK) return st;
     if (b->hermite) {
-        double h00 = (2.0 * t - 3.0) * t * t + 1.0, h10 = ((t - 2.0) * t + 1.0) * t;
-        double h01 = (3.0 - 2.0 * t) * t * t, h11 = (t - 1.0) * t * t;
-        ref = flt_scale(flt_add(flt_add(flt_scale(b->X0, h00), flt_scale(b->dX0, h10)),
-                                flt_add(flt_scale(b->X1, h01), flt_scale(b->dX1, h11))), k * k);
+        ref = flt_scale(flt_hermite(t, b->X0, b->dX0, b->X1, b->dX1), k * k);
     } else {
         ref = flt_add(b->Y0, flt_scale(flt_sub(b->Y1, b->Y0), t));
     }
@@ -1866,11 +1886,6 @@ static int flt_kbr_f(void *user, double k, double *fx)
     return FLUTTER_OK;
 }
 
-/* df/dk of the picked root */
-static double flt_kbr_df(const flt_kbr *b)
-{
-    return (b->dY.im * b->Y.re - b->Y.im * b->dY.re) / (b->Y.re * b->Y.re);
-}
 
 /* The sign change of f on [a, b] by Newton's method with dY/dk, kept inside
    the shrinking bracket (a step that leaves it bisects), from the root of
@@ -1901,7 +1916,7 @@ static int flt_knewton(flt_kbr *br, double a, double fa, double da, double b, do
         if ((st = flt_kbr_f(br, x, &f)) != FLUTTER_OK) return st;
         if (f == 0.0) { *root = x; return FLUTTER_OK; }
         if ((f < 0.0) == (flo < 0.0)) { lo = x; flo = f; } else hi = x;
-        d = flt_kbr_df(br);
+        d = flt_gdk(br->Y, br->dY);
         xn = d != 0.0 && flt_finite(d) ? x - f / d : 0.5 * (lo + hi);
         newton = (xn - lo) * (xn - hi) < 0.0;
         if (!newton) xn = 0.5 * (lo + hi);
@@ -1929,6 +1944,27 @@ static int flt_knewton(flt_kbr *br, double a, double fa, double da, double b, do
 
 /* Refines the sign change of branch b's f between (k0, Y0, f0) on the high-k
    side and (k1, Y1, f1), records it if it is a root (not a branch swap). */
+/* The sign change of f on one branch between (a, Ya, dYa, fa) and (b, Yb,
+   dYb, fb), refined to tol: Newton with dY/dk, Brent without; br->Y is the
+   branch's root at *kr. *kind: 0 a root; 1 a sign change that is no root
+   (a branch swap); 2 a root without a real frequency. Every K refinement
+   (the sweep's, the p-k onset's, a hump's two crossings) is this one. */
+static int flt_kbracket(flt_keng *e, flt_kbr *br, double a, flutter_complex Ya, flutter_complex dYa, double fa,
+                        double b, flutter_complex Yb, flutter_complex dYb, double fb, double tol, double *kr, int *kind)
+{
+    int st;
+    flt_kbr_init(br, e, a, Ya, dYa, b, Yb, dYb);
+    if (e->m->deriv)
+        st = flt_knewton(br, a, fa, flt_gdk(Ya, dYa), b, fb, flt_gdk(Yb, dYb), tol, e->r->max_iter, kr);
+    else
+        st = flt_brent(flt_kbr_f, br, a, b, fa, fb, tol, e->r->max_iter, kr);
+    if (st != FLUTTER_OK) return st;
+    /* Brent's last evaluation is usually at kr; otherwise evaluate there */
+    if (*kr != br->kY && (st = flt_kbr_root(br, *kr)) != FLUTTER_OK) return st;
+    *kind = !flt_z_valid(br->Y) ? 2 : flt_is_root(flt_kf(e, br->Y), fa, fb) ? 0 : 1;
+    return FLUTTER_OK;
+}
+
 #define FLTI_KFOUND 8
 typedef struct flt_kfound {
     flt_keng *e;
@@ -1961,22 +1997,10 @@ static int flt_krefine(flt_keng *e, flt_kfound *out, int b, double k0, flutter_c
     if (only_best && !(f1 > f0)) return FLUTTER_OK;
     if (only_best && e->w->have_best && tol < 1e-8) tol = 1e-8;
     for (pass = 0; pass < 2; ++pass) {
-        flt_kbr_init(&br, e, k0, Y0, dY0, k1, Y1, dY1);
-        if (e->m->deriv) {
-            double d0, d1;
-            br.Y = Y0; br.dY = dY0;
-            d0 = flt_kbr_df(&br);
-            br.Y = Y1; br.dY = dY1;
-            d1 = flt_kbr_df(&br);
-            st = flt_knewton(&br, k0, f0, d0, k1, f1, d1, tol, e->r->max_iter, &kr);
-        } else {
-            st = flt_brent(flt_kbr_f, &br, k0, k1, f0, f1, tol, e->r->max_iter, &kr);
-        }
-        if (st != FLUTTER_OK) return st;
-        /* Brent's last evaluation is usually at kr; otherwise evaluate there */
-        if (kr != br.kY && (st = flt_kbr_root(&br, kr)) != FLUTTER_OK) return st;
-        if (!flt_z_valid(br.Y)) return FLUTTER_ENOCONV;
-        if (!flt_is_root(flt_kf(e, br.Y), f0, f1)) {   /* a branch swap */
+        int kind;
+        if ((st = flt_kbracket(e, &br, k0, Y0, dY0, f0, k1, Y1, dY1, f1, tol, &kr, &kind)) != FLUTTER_OK) return st;
+        if (kind == 2) return FLUTTER_ENOCONV;
+        if (kind == 1) {   /* a branch swap */
             out->swap = 1;
             return FLUTTER_OK;
         }
@@ -1996,16 +2020,23 @@ static int flt_krefine(flt_keng *e, flt_kfound *out, int b, double k0, flutter_c
     return FLUTTER_OK;
 }
 
-/* The largest s f (s = +1 or -1) of branch b on [k0, k1], by golden-section
-   search along the branch (to 1e-10 relative in k, at most 60 steps): an
-   extremum of g that may hide a pair of crossings inside one interval. */
-static int flt_kextremum(flt_keng *e, flt_kbr *br, double s, double *kx, double *fx, flutter_complex *Yx,
-                         flutter_complex *dYx)
+/* A hidden pair: the extremum of f toward zero on one branch between
+   (k0, Y0, dY0, f0) and (k1, Y1, dY1), f of one sign at both ends, by
+   golden-section search along the branch (to 1e-10 relative in k, at most
+   60 steps). *cross: it lies across zero, and (kx, fx, Yx, dYx) splits the
+   hump into two sign changes, which the caller refines. The K sweep's
+   intervals and the p-k sweep's steps both use it. */
+static int flt_kextremum(flt_keng *e, double k0, flutter_complex Y0, flutter_complex dY0, double f0, double k1,
+                         flutter_complex Yb, flutter_complex dYb, double *kx, double *fx, flutter_complex *Yx,
+                         flutter_complex *dYx, int *cross)
 {
     const double gr = 0.38196601125010515;
-    double a = br->k0, b = br->k1, x1 = a + gr * (b - a), x2 = b - gr * (b - a), f1, f2;
+    double a = k0, b = k1, x1 = a + gr * (b - a), x2 = b - gr * (b - a), f1, f2, s = f0 < 0.0 ? 1.0 : -1.0;
     flutter_complex Y1, Y2, D1, D2;
+    flt_kbr bracket, *br = &bracket;
     int it, st;
+    *cross = 0;
+    flt_kbr_init(br, e, k0, Y0, dY0, k1, Yb, dYb);
     if ((st = flt_kbr_f(br, x1, &f1)) != FLUTTER_OK) return st;
     Y1 = br->Y; D1 = br->dY;
     if ((st = flt_kbr_f(br, x2, &f2)) != FLUTTER_OK) return st;
@@ -2023,10 +2054,26 @@ static int flt_kextremum(flt_keng *e, flt_kbr *br, double s, double *kx, double 
             Y2 = br->Y; D2 = br->dY;
         }
     }
-    (void)e;
     if (s * f1 >= s * f2) { *kx = x1; *fx = f1; *Yx = Y1; *dYx = D1; }
     else { *kx = x2; *fx = f2; *Yx = Y2; *dYx = D2; }
+    *cross = (*fx < 0.0) != (f0 < 0.0);
     return FLUTTER_OK;
+}
+
+/* The parabola through (x0, f0), (x1, f1), (x2, f2), x0 < x1 < x2: 1 if its
+   vertex lies inside (x1, x2), with the value *fv there and the x^2
+   coefficient *curv. The three-point test for an extremum inside the last
+   step where no derivatives are at hand (K sweep, p-k sweep). */
+static int flt_parabola_vertex(double x0, double f0, double x1, double f1, double x2, double f2, double *fv,
+                               double *curv)
+{
+    double d1 = (f1 - f0) / (x1 - x0), d2 = (f2 - f1) / (x2 - x1), c = (d2 - d1) / (x2 - x0), xv;
+    *curv = c;
+    if (c == 0.0) return 0;
+    xv = 0.5 * (x1 + x2) - 0.5 * d2 / c;
+    if (!(xv > x1 && xv < x2)) return 0;
+    *fv = f1 + (xv - x1) * (d2 + c * (xv - x2));
+    return 1;
 }
 
 /* On [0, 1] with f0, f1 of one sign and slopes d0, d1 (times the interval):
@@ -2077,18 +2124,10 @@ static int flt_khump_eval(const flt_keng *e, int b, int sp, int sc, int stt)
     }
     if (sp < 0 || !flt_z_valid(flt_kY(e, sp)[b])) return 0;
     {
-        double jp = (double)e->j[sp], fp = flt_kf(e, flt_kY(e, sp)[b]);
-        double d1 = (fc - fp) / (jc - jp), d2 = (ft - fc) / (jt - jc), curv = (d2 - d1) / (jt - jp);
-        if (curv != 0.0) {
-            double jv = 0.5 * (jc + jt) - 0.5 * d2 / curv;
-            if (jv > jc && jv < jt) {
-                double fv = fc + (jv - jc) * (d2 + curv * (jv - jt)), h = jt - jc;
-                if ((fv < 0.0) != (fc < 0.0)) return 1;
-                if (FLUTTER_FABS(fv) < FLUTTER_FABS(curv) * h * h) return 1;
-            }
-        }
+        double fv, curv, h = jt - jc;
+        if (!flt_parabola_vertex((double)e->j[sp], flt_kf(e, flt_kY(e, sp)[b]), jc, fc, jt, ft, &fv, &curv)) return 0;
+        return (fv < 0.0) != (fc < 0.0) || FLUTTER_FABS(fv) < FLUTTER_FABS(curv) * h * h;
     }
-    return 0;
 }
 
 /* A solver that wants only the lowest-speed onset (no crossing list) need
@@ -2185,12 +2224,12 @@ static int flt_kinterval(flt_keng *e, int sp, int sc, int stt, int may_split)
             if ((st = flt_krefine(e, &fd, b, e->k[sc], Yc, dYc, fc, e->k[stt], Yt, dYt, ft)) != FLUTTER_OK)
                 return st;
         } else if (flt_khump(e, b, sp, sc, stt)) {
-            flt_kbr br;
             flutter_complex Yx, dYx;
-            double kx, fx, s = fc < 0.0 ? 1.0 : -1.0;
-            flt_kbr_init(&br, e, e->k[sc], Yc, dYc, e->k[stt], Yt, dYt);
-            if ((st = flt_kextremum(e, &br, s, &kx, &fx, &Yx, &dYx)) != FLUTTER_OK) return st;
-            if ((fx < 0.0) == (fc < 0.0)) continue;
+            double kx, fx;
+            int cross;
+            st = flt_kextremum(e, e->k[sc], Yc, dYc, fc, e->k[stt], Yt, dYt, &kx, &fx, &Yx, &dYx, &cross);
+            if (st != FLUTTER_OK) return st;
+            if (!cross) continue;
             if ((st = flt_krefine(e, &fd, b, e->k[sc], Yc, dYc, fc, kx, Yx, dYx, fx)) != FLUTTER_OK) return st;
             if ((st = flt_krefine(e, &fd, b, kx, Yx, dYx, fx, e->k[stt], Yt, dYt, ft)) != FLUTTER_OK) return st;
         }
@@ -2268,19 +2307,12 @@ static int flt_ksweep(flt_keng *e)
             /* cubic Hermite extrapolation through the last two points and
                their derivatives (in j: dY/dj = dY/dk k log_k_step) */
             double h = (double)(e->j[sc] - e->j[sp]), u = (double)(e->j[t] - e->j[sp]) / h;
-            double h00 = (2.0 * u - 3.0) * u * u + 1.0, h10 = ((u - 2.0) * u + 1.0) * u;
-            double h01 = (3.0 - 2.0 * u) * u * u, h11 = (u - 1.0) * u * u;
             double kp = e->k[sp], kc = e->k[sc], kt = e->k[t], L = e->r->log_k_step;
             for (b = 0; b < n; ++b) {
-                /* in X = Y / k^2, nearly constant along a branch of nearly
-                   constant frequency: dX/dj = (dY/dk - 2 Y/k) L / k */
-                flutter_complex Xp = flt_scale(flt_kY(e, sp)[b], 1.0 / (kp * kp));
-                flutter_complex Xc = flt_scale(Yc[b], 1.0 / (kc * kc));
-                flutter_complex dXp = flt_scale(flt_sub(flt_kdY(e, sp)[b], flt_scale(flt_kY(e, sp)[b], 2.0 / kp)), h * L / kp);
-                flutter_complex dXc = flt_scale(flt_sub(flt_kdY(e, sc)[b], flt_scale(Yc[b], 2.0 / kc)), h * L / kc);
-                flutter_complex Xt = flt_add(flt_add(flt_scale(Xp, h00), flt_scale(dXp, h10)),
-                                             flt_add(flt_scale(Xc, h01), flt_scale(dXc, h11)));
-                pred[b] = flt_scale(Xt, kt * kt);
+                flutter_complex Xp, dXp, Xc, dXc;
+                flt_kx(flt_kY(e, sp)[b], flt_kdY(e, sp)[b], kp, h * kp * L, &Xp, &dXp);
+                flt_kx(Yc[b], flt_kdY(e, sc)[b], kc, h * kc * L, &Xc, &dXc);
+                pred[b] = flt_scale(flt_hermite(u, Xp, dXp, Xc, dXc), kt * kt);
             }
         } else if (n_hist >= 3) {
             /* quadratic (Lagrange) extrapolation through the last three points */
@@ -2299,8 +2331,9 @@ static int flt_ksweep(flt_keng *e)
             /* first order in X = Y / k^2 */
             double kc = e->k[sc], kt = e->k[t];
             for (b = 0; b < n; ++b) {
-                flutter_complex dX = flt_scale(flt_sub(flt_kdY(e, sc)[b], flt_scale(Yc[b], 2.0 / kc)), 1.0 / (kc * kc));
-                pred[b] = flt_scale(flt_add(flt_scale(Yc[b], 1.0 / (kc * kc)), flt_scale(dX, kt - kc)), kt * kt);
+                flutter_complex X, dX;
+                flt_kx(Yc[b], flt_kdY(e, sc)[b], kc, kt - kc, &X, &dX);
+                pred[b] = flt_scale(flt_add(X, dX), kt * kt);
             }
         } else {
             for (b = 0; b < n; ++b) pred[b] = Yc[b];
@@ -2580,6 +2613,34 @@ static int flt_pk_same(flutter_complex a, flutter_complex b)
     return flt_abs(flt_sub(a, b)) <= 1e-7 * (flt_abs(a) + flt_abs(b));
 }
 
+/* Every mode at one speed u, as flutter_pk and flutter_modal_pk give them:
+   each from its wind-off frequency, the root of its rank; a mode whose rank
+   met an earlier mode's fixed point takes another, so no two share a root.
+   modes[i]: freq = u Im p fscale, decay = u Re p fscale, k = Im p, sorted
+   by frequency. */
+static int flt_pk_at_speed(const flt_pkmodel *m, const flt_opts *r, double u, flutter_mode *modes)
+{
+    flutter_complex p[FLTI_NMAX];
+    int n = m->n, st, i, j, it;
+    for (i = 0; i < n; ++i) {
+        flutter_complex p0 = flt_c(0.0, m->wn[i] / u);
+        if ((st = flt_pk_mode(m, r, u, i, p0, 0, 0, 0, &p[i], &it)) != FLUTTER_OK) return st;
+        for (j = 0; j < i; ++j)
+            if (flt_pk_same(p[i], p[j])) break;
+        if (j < i && (st = flt_pk_mode(m, r, u, -1, p0, p, i, 0, &p[i], &it)) != FLUTTER_OK) return st;
+        modes[i].freq = u * p[i].im * m->fscale;
+        modes[i].decay = u * p[i].re * m->fscale;
+        modes[i].k = p[i].im;
+        modes[i].iterations = it;
+    }
+    for (i = 1; i < n; ++i) {
+        flutter_mode t = modes[i];
+        for (j = i; j > 0 && modes[j - 1].freq > t.freq; --j) modes[j] = modes[j - 1];
+        modes[j] = t;
+    }
+    return FLUTTER_OK;
+}
+
 /* Every mode at speed u from its guess g[i] (as s = u p) and, with shapes,
    its shape vc[i] at the last speed (into vt[i]): the mode that came from
    farther gives a shared root up and takes the nearest other. z[i] = u p on
@@ -2682,14 +2743,8 @@ static int flt_pk_doubtful(int n, const flutter_complex *zp, double up, const fl
         if (!zp) {
             if (dt > dc && FLUTTER_FABS(dt) < dt - dc) return 1;
         } else {
-            double d1 = (dc - zp[i].re) / (uc - up), d2 = (dt - dc) / (ut - uc), curv = (d2 - d1) / (ut - up);
-            if (curv != 0.0) {
-                double vv = 0.5 * (uc + ut) - 0.5 * d2 / curv;
-                if (vv > uc && vv < ut) {
-                    double fv = dc + (vv - uc) * (d2 + curv * (vv - ut));
-                    if ((fv < 0.0) != (dc < 0.0)) return 1;
-                }
-            }
+            double fv, curv;
+            if (flt_parabola_vertex(up, zp[i].re, uc, dc, ut, dt, &fv, &curv) && (fv < 0.0) != (dc < 0.0)) return 1;
         }
     }
     return 0;
@@ -2770,25 +2825,11 @@ static int flt_pk_kcross(flt_keng *e, flt_kbr *br, double a, flutter_complex Ya,
                          double b, flutter_complex Yb, flutter_complex dYb, double fb, double lo, double hi,
                          double fscale, flt_cross *x, int *ok)
 {
-    const flt_kmodel *km = e->m;
     double kr, V;
-    int st;
+    int st, kind;
     *ok = 0;
-    flt_kbr_init(br, e, a, Ya, dYa, b, Yb, dYb);
-    if (km->deriv) {
-        double da, db;
-        br->Y = Ya; br->dY = dYa;
-        da = flt_kbr_df(br);
-        br->Y = Yb; br->dY = dYb;
-        db = flt_kbr_df(br);
-        flt_kbr_init(br, e, a, Ya, dYa, b, Yb, dYb);
-        st = flt_knewton(br, a, fa, da, b, fb, db, e->r->tol, e->r->max_iter, &kr);
-    } else {
-        st = flt_brent(flt_kbr_f, br, a, b, fa, fb, e->r->tol, e->r->max_iter, &kr);
-    }
-    if (st != FLUTTER_OK) return st;
-    if (kr != br->kY && (st = flt_kbr_root(br, kr)) != FLUTTER_OK) return st;
-    if (!flt_z_valid(br->Y) || !flt_is_root(flt_kf(e, br->Y), fa, fb)) return FLUTTER_OK;
+    if ((st = flt_kbracket(e, br, a, Ya, dYa, fa, b, Yb, dYb, fb, e->r->tol, &kr, &kind)) != FLUTTER_OK) return st;
+    if (kind != 0) return FLUTTER_OK;
     V = 1.0 / FLUTTER_SQRT(br->Y.re);
     if (!(V >= lo * (1.0 - 1e-9)) || !(V <= hi * (1.0 + 1e-9))) return FLUTTER_OK;
     x->speed = V;
@@ -2826,7 +2867,7 @@ FLTI_NOINLINE static int flt_pk_kstep(const flt_pkmodel *m, const flt_opts *r, d
     e.hump_c = e.hump_t = -1;
     f0 = flt_kf(&e, Y0[i0]);
     f1 = flt_kf(&e, Y1[i1]);
-    if (!km->deriv) { dY0[i0] = Y0[i0]; dY1[i1] = Y1[i1]; }
+    if (!km->deriv) dY0[i0] = dY1[i1] = flt_c(0.0, 0.0);   /* unread without derivatives */
     if ((f0 < 0.0) != (f1 < 0.0)) {
         if (hidden) return FLUTTER_OK;   /* a sign change: not hidden */
         st = flt_pk_kcross(&e, &br, kc, Y0[i0], dY0[i0], f0, kt, Y1[i1], dY1[i1], f1, lo, hi, m->fscale, &x[0], &ok);
@@ -2834,17 +2875,11 @@ FLTI_NOINLINE static int flt_pk_kstep(const flt_pkmodel *m, const flt_opts *r, d
         return st;
     }
     if (!hidden) return FLUTTER_OK;
-    if (km->deriv) {
-        double h = kt - kc, d0, d1;
-        br.Y = Y0[i0]; br.dY = dY0[i0];
-        d0 = flt_kbr_df(&br) * h;
-        br.Y = Y1[i1]; br.dY = dY1[i1];
-        d1 = flt_kbr_df(&br) * h;
-        if (!flt_hermite_toward(f0, d0, f1, d1)) return FLUTTER_OK;
-    }
-    flt_kbr_init(&br, &e, kc, Y0[i0], dY0[i0], kt, Y1[i1], dY1[i1]);
-    if ((st = flt_kextremum(&e, &br, f0 < 0.0 ? 1.0 : -1.0, &kx, &fx, &Yx, &dYx)) != FLUTTER_OK) return st;
-    if ((fx < 0.0) == (f0 < 0.0)) return FLUTTER_OK;
+    if (km->deriv && !flt_hermite_toward(f0, flt_gdk(Y0[i0], dY0[i0]) * (kt - kc), f1,
+                                         flt_gdk(Y1[i1], dY1[i1]) * (kt - kc)))
+        return FLUTTER_OK;
+    st = flt_kextremum(&e, kc, Y0[i0], dY0[i0], f0, kt, Y1[i1], dY1[i1], &kx, &fx, &Yx, &dYx, &ok);
+    if (st != FLUTTER_OK || !ok) return st;
     st = flt_pk_kcross(&e, &br, kc, Y0[i0], dY0[i0], f0, kx, Yx, dYx, fx, lo, hi, m->fscale, &x[0], &ok);
     if (st != FLUTTER_OK || !ok) return st;
     st = flt_pk_kcross(&e, &br, kx, Yx, dYx, fx, kt, Y1[i1], dY1[i1], f1, lo, hi, m->fscale, &x[1], &ok);
@@ -2868,17 +2903,10 @@ FLTI_NOINLINE static int flt_pk_kstep(const flt_pkmodel *m, const flt_opts *r, d
    step squared of it, each look costing an eigenvalue solve or more. */
 static int flt_pk_near_zero(const flt_pkmodel *m, double dp, double up, double dc, double uc, double dt, double ut)
 {
-    double d1, d2, curv, vv, fv, h = ut - uc;
+    double curv, fv, h = ut - uc;
     if (!m->km) return 0;
     if (m->km->deriv) return FLUTTER_FABS(dc) < FLUTTER_FABS(dt - dc) || FLUTTER_FABS(dt) < FLUTTER_FABS(dt - dc);
-    if (dp > 0.0) return 0;
-    d1 = (dc - dp) / (uc - up);
-    d2 = (dt - dc) / (ut - uc);
-    curv = (d2 - d1) / (ut - up);
-    if (!(curv < 0.0)) return 0;
-    vv = 0.5 * (uc + ut) - 0.5 * d2 / curv;
-    if (!(vv > uc && vv < ut)) return 0;
-    fv = dc + (vv - uc) * (d2 + curv * (vv - ut));
+    if (dp > 0.0 || !flt_parabola_vertex(up, dp, uc, dc, ut, dt, &fv, &curv) || !(curv < 0.0)) return 0;
     return fv >= 0.0 || FLUTTER_FABS(fv) < FLUTTER_FABS(curv) * h * h;
 }
 
@@ -4039,24 +4067,10 @@ FLUTTER_DEF int flutter_pk(const flutter_section *s, double speed, const flutter
                            flutter_mode modes[2])
 {
     flt_sec_models x;
-    flutter_complex p[2];
-    int st, i, it[2];
+    int st;
     if (!modes || !flt_speed_ok(speed)) return FLUTTER_EINVAL;
     if ((st = flt_sec_pk_setup(s, o, &x)) != FLUTTER_OK) return st;
-    for (i = 0; i < 2; ++i) {
-        st = flt_pk_mode(&x.pm, &x.r, speed, i, flt_c(0.0, x.om[i] / speed), 0, 0, 0, &p[i], &it[i]);
-        if (st != FLUTTER_OK) return st;
-    }
-    if (flt_pk_same(p[0], p[1])) {
-        /* both ranks met on one fixed point: the higher-rank mode takes
-           another */
-        st = flt_pk_mode(&x.pm, &x.r, speed, -1, flt_c(0.0, x.om[1] / speed), &p[0], 1, 0, &p[1], &it[1]);
-        if (st != FLUTTER_OK) return st;
-    }
-    i = p[0].im > p[1].im;   /* sort by frequency */
-    flt_mode_out(speed, p[i], it[i], &modes[0]);
-    flt_mode_out(speed, p[1 - i], it[1 - i], &modes[1]);
-    return FLUTTER_OK;
+    return flt_pk_at_speed(&x.pm, &x.r, speed, modes);
 }
 
 /* Static divergence: det[K / V^2 - B(0)] = 0 with B(0) = lim k^2 A(k), a
@@ -4169,7 +4183,7 @@ FLUTTER_DEF int flutter_pk_table(const flutter_section *s, const flutter_options
     for (j = 0; j < n; ++j) {
         if (j == 0) {
             flutter_mode m0[2];
-            if ((st = flutter_pk(s, speeds[0], o, m0)) != FLUTTER_OK) return st;
+            if ((st = flt_pk_at_speed(&x.pm, &x.r, speeds[0], m0)) != FLUTTER_OK) return st;
             for (i = 0; i < 2; ++i) {
                 cur[i] = flt_c(m0[i].decay, m0[i].freq);
                 it[i] = m0[i].iterations;
@@ -4616,31 +4630,10 @@ FLUTTER_DEF int flutter_modal_pk(const flutter_modal *m, double speed, const flu
                                  flutter_mode *modes)
 {
     flt_modal_models x;
-    flutter_complex p[FLTI_NMAX];
-    int st, i, j, it;
+    int st;
     if (!modes || !flt_finite(speed) || !(speed > 0.0)) return FLUTTER_EINVAL;
     if ((st = flt_modal_pk_setup(m, o, &x)) != FLUTTER_OK) return st;
-    for (i = 0; i < x.c.n; ++i) {
-        st = flt_pk_mode(&x.pm, &x.r, speed, i, flt_c(0.0, x.wn[i] / speed), 0, 0, 0, &p[i], &it);
-        if (st != FLUTTER_OK) return st;
-        for (j = 0; j < i; ++j)
-            if (flt_pk_same(p[i], p[j])) break;
-        if (j < i) {
-            /* two ranks met on one fixed point: this one takes another */
-            st = flt_pk_mode(&x.pm, &x.r, speed, -1, flt_c(0.0, x.wn[i] / speed), p, i, 0, &p[i], &it);
-            if (st != FLUTTER_OK) return st;
-        }
-        modes[i].freq = speed * p[i].im / m->b;
-        modes[i].decay = speed * p[i].re / m->b;
-        modes[i].k = p[i].im;
-        modes[i].iterations = it;
-    }
-    for (i = 1; i < x.c.n; ++i) {
-        flutter_mode t = modes[i];
-        for (j = i; j > 0 && modes[j - 1].freq > t.freq; --j) modes[j] = modes[j - 1];
-        modes[j] = t;
-    }
-    return FLUTTER_OK;
+    return flt_pk_at_speed(&x.pm, &x.r, speed, modes);
 }
 
 /* Static divergence of a modal system: K eta = q Re Q(0) eta, the
@@ -4663,21 +4656,12 @@ static int flt_modal_div(const flt_modal *c, int try0, double *U)
     if (!m->aero) {
         if ((st = flt_modal_Q(m, m->table_k[0], Q)) != FLUTTER_OK) return st;
     } else if (!try0) {
-        {
-            /* Q(h) in Q, Q(2h) - Q(h) in K, Q(4h) in F4 */
-            flutter_complex *f1 = Q, *f2 = K;
-            if ((st = flt_modal_Q(m, FLTI_K_EXTRAP, f1)) != FLUTTER_OK) return st;
-            if ((st = flt_modal_Q(m, 2.0 * FLTI_K_EXTRAP, f2)) != FLUTTER_OK) return st;
-            for (i = 0; i < n * n; ++i) f2[i] = flt_sub(f2[i], f1[i]);   /* f2 - f1 */
-            {
-                flutter_complex F4[FLTI_NMAX * FLTI_NMAX];
-                if ((st = flt_modal_Q(m, 4.0 * FLTI_K_EXTRAP, F4)) != FLUTTER_OK) return st;
-                for (i = 0; i < n * n; ++i) {
-                    flutter_complex f2v = flt_add(f2[i], f1[i]);
-                    Q[i] = flt_extrap0(f1[i], f2v, F4[i]);
-                }
-            }
-        }
+        /* Q(h), Q(2h), Q(4h) in Q, K and F4, extrapolated entry by entry */
+        flutter_complex F4[FLTI_NMAX * FLTI_NMAX];
+        if ((st = flt_modal_Q(m, FLTI_K_EXTRAP, Q)) != FLUTTER_OK) return st;
+        if ((st = flt_modal_Q(m, 2.0 * FLTI_K_EXTRAP, K)) != FLUTTER_OK) return st;
+        if ((st = flt_modal_Q(m, 4.0 * FLTI_K_EXTRAP, F4)) != FLUTTER_OK) return st;
+        for (i = 0; i < n * n; ++i) Q[i] = flt_extrap0(Q[i], K[i], F4[i]);
     }
     for (i = 0; i < n * n; ++i) {
         Q[i] = flt_c(Q[i].re, 0.0);
