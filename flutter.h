@@ -2918,7 +2918,7 @@ static int flt_vg_run(flt_kmodel *km, const flt_opts *r, flutter_complex *ws, fl
    followed by continuity of s = u p, never two on one root, MAC where the
    model has vectors, every decay sign change refined and checked) serve
    every model. */
-typedef int (*flt_pkroots_fn)(const void *model, double u, double k, flutter_complex *p);
+typedef int (*flt_pkroots_fn)(const void *model, double u, double k, flutter_complex *p, flutter_complex *dp);
 typedef int (*flt_pkvec_fn)(const void *model, double u, double k, flutter_complex p, flutter_complex *v);
 typedef int (*flt_pknear_fn)(const void *model, double u, double k, flutter_complex *p, flutter_complex *v);
 
@@ -2928,7 +2928,8 @@ typedef struct flt_fvec { float re, im; } flt_fvec;
 
 typedef struct flt_pkmodel {
     const void *model;
-    flt_pkroots_fn roots;
+    flt_pkroots_fn roots;   /* dp (NULL: not wanted) gets dp/dk at fixed u where deriv is set */
+    int deriv;
     flt_pkvec_fn vec;       /* NULL: continuity of the roots alone */
     flt_pknear_fn near;     /* the one root nearest *p and its shape from the start shape v (inverse
                                iteration), or NULL; ENOCONV sends the caller to roots */
@@ -2977,7 +2978,8 @@ typedef struct flt_pkctx {
     double u;
     int rank, navoid, evals;
     const flutter_complex *avoid;
-    flutter_complex guess, p;
+    flutter_complex guess, p, dp;   /* dp = dp/dk of p, where have_dp */
+    int have_dp;
     flutter_complex *vec;   /* the mode's shape, or NULL */
     int vec_ok;             /* vec belongs to p */
 } flt_pkctx;
@@ -2986,9 +2988,10 @@ typedef struct flt_pkctx {
    iteration where the mode has a shape to start from, else from all n roots. */
 static int flt_pk_at(flt_pkctx *c, double k, flutter_complex cur)
 {
-    flutter_complex roots[FLTI_NMAX];
+    flutter_complex roots[FLTI_NMAX], droots[FLTI_NMAX];
     double kq = k < c->m->kfloor ? c->m->kfloor : k;
-    int st, i;
+    int st, i, want_dp = c->m->deriv && k >= c->m->kfloor;
+    c->have_dp = 0;
     if (c->vec && c->m->near && c->rank < 0 && c->navoid == 0) {
         flutter_complex pn = cur;
         st = c->m->near(c->m->model, c->u, kq, &pn, c->vec);
@@ -3001,12 +3004,16 @@ static int flt_pk_at(flt_pkctx *c, double k, flutter_complex cur)
         if (st != FLUTTER_ENOCONV) return st;
     }
     c->vec_ok = 0;
-    st = c->m->roots(c->m->model, c->u, kq, roots);
+    st = c->m->roots(c->m->model, c->u, kq, roots, want_dp ? droots : 0);
     ++c->evals;
     if (st != FLUTTER_OK) return st;
     i = flt_pk_pick(c->m->n, roots, c->rank, cur, c->avoid, c->navoid);
     if (i < 0) return FLUTTER_ENOCONV;
     c->p = roots[i];
+    if (want_dp && flt_cfinite(droots[i])) {
+        c->dp = droots[i];
+        c->have_dp = 1;
+    }
     return flt_cfinite(c->p) ? FLUTTER_OK : FLUTTER_ENOCONV;
 }
 
@@ -3020,20 +3027,32 @@ static int flt_pk_h(void *user, double k, double *fx)
     return FLUTTER_OK;
 }
 
-/* The p-k iteration's next k for the fixed point k = F(k), F(k) = kn: a
-   secant step on h(k) = F(k) - k once two iterates exist (the plain step
+/* The p-k iteration's next k for the fixed point k = F(k), F(k) = kn:
+   with F'(k) (fd, a model with dp/dk) Newton's step on h(k) = F(k) - k;
+   without, a secant step on h once two iterates exist (the plain step
    converges linearly, 10 to 20 steps to 1e-12, and crawls where F' is
-   near 1; the secant takes 4 to 6), the plain step where the secant would
-   leave the neighbourhood. *to_floor: the secant puts the fixed point at
-   or below twice the aerodynamics' floor, where an aperiodic root's k = 0 lies. */
-static double flt_pk_next_k(int it, double k, double kn, double kfloor, double *kprev, double *hprev, int *to_floor)
+   near 1; the secant takes 4 to 6, Newton 2 to 3); the plain step where
+   either would leave the neighbourhood. *to_floor: the step puts the fixed
+   point at or below twice the aerodynamics' floor, where an aperiodic
+   root's k = 0 lies. *newton: the step taken is Newton's. */
+static double flt_pk_next_k(int it, double k, double kn, const double *fd, double kfloor, double *kprev,
+                            double *hprev, int *to_floor, int *newton)
 {
-    double hk = kn - k, knext = kn;
-    *to_floor = 0;
-    if (it > 1 && hk != *hprev) {
-        double ks = k - hk * (k - *kprev) / (hk - *hprev);
+    double hk = kn - k, knext = kn, ks = 0.0;
+    int have = 0;
+    *to_floor = *newton = 0;
+    if (fd) {
+        if (*fd != 1.0) { ks = k - hk / (*fd - 1.0); have = 1; }
+    } else if (it > 1 && hk != *hprev) {
+        ks = k - hk * (k - *kprev) / (hk - *hprev);
+        have = 1;
+    }
+    if (have) {
         *to_floor = ks <= 2.0 * kfloor;
-        if (ks > 0.0 && FLUTTER_FABS(ks - kn) <= 0.5 * (FLUTTER_FABS(k) + FLUTTER_FABS(kn))) knext = ks;
+        if (ks > 0.0 && FLUTTER_FABS(ks - kn) <= 0.5 * (FLUTTER_FABS(k) + FLUTTER_FABS(kn))) {
+            knext = ks;
+            *newton = fd != 0;
+        }
     }
     *kprev = k;
     *hprev = hk;
@@ -3056,13 +3075,13 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int ra
 {
     flt_pkctx c;
     flutter_complex cur = p0;
-    double k = p0.im > 0.0 ? p0.im : 0.0, kprev = 0.0, hprev = 0.0;
+    double k = p0.im > 0.0 ? p0.im : 0.0, kprev = 0.0, hprev = 0.0, dprev = 0.0;
     int it, st, cap = r->max_iter / 2 > 0 ? r->max_iter / 2 : 1;
     c.m = m; c.u = u; c.rank = rank; c.avoid = avoid; c.navoid = navoid; c.evals = 0; c.guess = p0;
-    c.vec = vec; c.vec_ok = 0;
+    c.vec = vec; c.vec_ok = 0; c.dp = flt_c(0.0, 0.0); c.have_dp = 0;
     for (it = 1; it <= cap; ++it) {
-        double kn;
-        int to_floor;
+        double kn, fd, knext;
+        int to_floor, newton;
         if ((st = flt_pk_at(&c, k, cur)) != FLUTTER_OK) return st;
         kn = c.p.im;
         cur = c.p;
@@ -3072,7 +3091,25 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int ra
             if (iterations) *iterations = it;
             return flt_pk_shape(&c, k, cur);
         }
-        k = flt_pk_next_k(it, k, kn, m->kfloor, &kprev, &hprev, &to_floor);
+        fd = c.dp.im;
+        knext = flt_pk_next_k(it, k, kn, c.have_dp ? &fd : 0, m->kfloor, &kprev, &hprev, &to_floor, &newton);
+        if (newton) {
+            /* Newton's next error is about M dk^2, M = |dk| / dprev^2 from
+               the last two steps: within the tolerance, the root's
+               first-order value at knext is the answer, one evaluation
+               early (not while avoiding other modes' roots, which are
+               told apart only where they were evaluated) */
+            double dk = knext - k, ad = FLUTTER_FABS(dk);
+            if (navoid == 0 && dprev != 0.0 && ad < FLUTTER_FABS(dprev) && ad * ad * ad <= r->tol * knext * dprev * dprev) {
+                *p = flt_add(cur, flt_scale(c.dp, dk));
+                if (iterations) *iterations = it;
+                return flt_pk_shape(&c, knext, *p);
+            }
+            dprev = dk;
+        } else {
+            dprev = 0.0;
+        }
+        k = knext;
         if (to_floor && kn <= 1e-3 * flt_abs(cur) && it < r->max_iter) {
             /* A nearly real root heading for k = 0, an aperiodic root's
                fixed point, which may repel (Im p(k) > k for every small k):
@@ -5004,19 +5041,52 @@ static int flt_aero_k2(const flt_opts *r, double a, double k, flutter_complex B[
     return FLUTTER_OK;
 }
 
+/* B(k) = k^2 A(k) of Theodorsen's aerodynamics from C (over beta) and, with
+   dB, dB/dk from C' = dC/dk: every entry is affine in C, q = C k and k.
+   (The floor and a user's callback go through flt_aero_k2, without dB.) */
+static void flt_sec_bk(const flt_sec *s, const flt_opts *r, double k, flutter_complex B[4], flutter_complex *dB)
+{
+    flutter_complex C0 = flt_theodorsen_model(r, k), C = flt_scale(C0, r->inv_beta);
+    double a = s->a, k2 = k * k, hm = 0.5 - s->a, hp = 0.5 + s->a, qq = 0.25 - s->a * s->a;
+    double iq_re = -C.im * k, iq_im = C.re * k;   /* i C k */
+    B[0] = flt_c(k2 - 2.0 * iq_re, -2.0 * iq_im);
+    B[1] = flt_c(-a * k2 - 2.0 * C.re - 2.0 * hm * iq_re, -k - 2.0 * C.im - 2.0 * hm * iq_im);
+    B[2] = flt_c(-a * k2 + 2.0 * hp * iq_re, 2.0 * hp * iq_im);
+    B[3] = flt_c((0.125 + a * a) * k2 + 2.0 * hp * C.re + 2.0 * qq * iq_re,
+                 -hm * k + 2.0 * hp * C.im + 2.0 * qq * iq_im);
+    if (dB) {
+        flutter_complex Cp = flt_scale(flt_theodorsen_dk(r, k, C0), r->inv_beta);
+        double id_re = -(C.im + k * Cp.im), id_im = C.re + k * Cp.re;   /* i (C k)' */
+        dB[0] = flt_c(2.0 * k - 2.0 * id_re, -2.0 * id_im);
+        dB[1] = flt_c(-2.0 * a * k - 2.0 * Cp.re - 2.0 * hm * id_re, -1.0 - 2.0 * Cp.im - 2.0 * hm * id_im);
+        dB[2] = flt_c(-2.0 * a * k + 2.0 * hp * id_re, 2.0 * hp * id_im);
+        dB[3] = flt_c(2.0 * (0.125 + a * a) * k + 2.0 * hp * Cp.re + 2.0 * qq * id_re,
+                      -hm + 2.0 * hp * Cp.im + 2.0 * qq * id_im);
+    }
+}
+
 /* The section's p-k model: both roots p (Im p >= 0) of
-   det[p^2 M + (1 + i g) K / V^2 - B(k)] = 0, a quadratic in p^2. Structural
-   damping o->g as (1 + i g) K, so that at p = ik this is the K-method's
-   determinant with available damping g. */
-static int flt_sec_pkroots(const void *model, double V, double k, flutter_complex *z)
+   det[p^2 M + (1 + i g) K / V^2 - B(k)] = 0, a quadratic in P = p^2,
+   A2 P^2 + A1 P + A0 = 0. Structural damping o->g as (1 + i g) K, so that
+   at p = ik this is the K-method's determinant with available damping g.
+   With dz (Theodorsen's aerodynamics above the floor) dp/dk at fixed V:
+   P' = -(A1' P + A0') / (2 A2 P + A1), p' = P' / (2 p). */
+static int flt_sec_pkroots(const void *model, double V, double k, flutter_complex *z, flutter_complex *dz)
 {
     const flt_sec *s = (const flt_sec *)model;
     const flt_opts *r = s->r;
-    flutter_complex B[4], d1, d2, A1, A0, P[2];
+    flutter_complex B[4], dB[4], d1, d2, A1, A0, P[2];
     double iv2 = 1.0 / (V * V), mx = s->mu * s->x;
     double A2 = s->mu * s->mu * (s->r2 - s->x * s->x);
-    int st = flt_aero_k2(r, s->a, k, B), i;
-    if (st != FLUTTER_OK) return st;
+    int i;
+    if (!r->aero && k >= FLTI_K_FLOOR && flt_finite(k)) {
+        FLUTTER_AERO_HOOK(k);
+        flt_sec_bk(s, r, k, B, dz ? dB : 0);
+    } else {
+        int st = flt_aero_k2(r, s->a, k, B);
+        if (st != FLUTTER_OK) return st;
+        dz = 0;
+    }
     d1 = flt_sub(flt_c(s->mu * s->s2 * iv2, r->g * s->mu * s->s2 * iv2), B[0]);
     d2 = flt_sub(flt_c(s->mu * s->r2 * iv2, r->g * s->mu * s->r2 * iv2), B[3]);
     A1 = flt_add(flt_add(flt_scale(d2, s->mu), flt_scale(d1, s->mu * s->r2)),
@@ -5027,6 +5097,18 @@ static int flt_sec_pkroots(const void *model, double V, double k, flutter_comple
         z[i] = flt_sqrt(P[i]);
         if (z[i].im < 0.0) z[i] = flt_scale(z[i], -1.0);
         if (!flt_cfinite(z[i])) return FLUTTER_ENOCONV;
+    }
+    if (dz) {
+        flutter_complex dA1 = flt_sub(flt_scale(flt_add(dB[1], dB[2]), mx),
+                                      flt_add(flt_scale(dB[3], s->mu), flt_scale(dB[0], s->mu * s->r2)));
+        flutter_complex dA0 = flt_add(flt_add(flt_mul(dB[0], d2), flt_mul(d1, dB[3])),
+                                      flt_add(flt_mul(dB[1], B[2]), flt_mul(B[1], dB[2])));
+        dA0 = flt_scale(dA0, -1.0);
+        for (i = 0; i < 2; ++i) {
+            flutter_complex Pp = flt_div(flt_add(flt_mul(dA1, P[i]), dA0), flt_add(flt_scale(P[i], 2.0 * A2), A1));
+            dz[i] = flt_div(flt_scale(Pp, -0.5), z[i]);
+            if (!flt_cfinite(dz[i])) dz[i] = flt_c(flt_nan(), 0.0);   /* unusable: flt_pk_at drops it */
+        }
     }
     return FLUTTER_OK;
 }
@@ -5053,11 +5135,12 @@ typedef struct flt_sec_models {
 
 /* The p-k model of a section-like system (speeds in b w_alpha, no mode
    shapes): the two-DOF section and the flap section. */
-static void flt_pkmodel_section(flt_pkmodel *pm, const void *model, flt_pkroots_fn roots, int n, const double *wn,
-                                const flt_kmodel *km)
+static void flt_pkmodel_section(flt_pkmodel *pm, const void *model, flt_pkroots_fn roots, int deriv, int n,
+                                const double *wn, const flt_kmodel *km)
 {
     pm->model = model;
     pm->roots = roots;
+    pm->deriv = deriv;
     pm->vec = 0;
     pm->near = 0;
     pm->n = n;
@@ -5074,7 +5157,7 @@ static int flt_sec_pk_setup(const flutter_section *s, const flutter_options *o, 
     if (st != FLUTTER_OK) return st;
     flt_natural_freqs(&x->c, x->om);
     flt_sec_kmodel(&x->c, &x->km);
-    flt_pkmodel_section(&x->pm, &x->c, flt_sec_pkroots, 2, x->om, &x->km);
+    flt_pkmodel_section(&x->pm, &x->c, flt_sec_pkroots, x->r.aero == 0, 2, x->om, &x->km);
     return FLUTTER_OK;
 }
 
@@ -5705,13 +5788,14 @@ FLUTTER_DEF int flutter_flap_vg_table(const flutter_flap_section *s, const flutt
 
 /* The flap section's p-k model: det[P M + (1 + i g) K / V^2 - B(k)] = 0,
    B = k^2 A (finite at k -> 0), a cubic in P = p^2; the roots p with Im p >= 0. */
-static int flt_flap_pkroots(const void *model, double V, double k, flutter_complex *z)
+static int flt_flap_pkroots(const void *model, double V, double k, flutter_complex *z, flutter_complex *dz)
 {
     const flt_flap *s = (const flt_flap *)model;
     const flt_opts *r = s->r;
     flutter_complex A[9], E[9], Mc[9], c[4], P[3];
     double kk = k < FLTI_K_FLOOR ? FLTI_K_FLOOR : k, iv2 = 1.0 / (V * V);
     int i, st;
+    (void)dz;   /* no derivatives: deriv = 0 */
     FLUTTER_AERO_HOOK(kk);
     flt_flap_eval(&s->f, kk, flt_scale(flt_theodorsen_model(r, kk), r->inv_beta), flt_c(0.0, 0.0), A, 0);
     for (i = 0; i < 9; ++i) {
@@ -5765,7 +5849,7 @@ static int flt_flap_pk_setup(const flutter_flap_section *s, const flutter_option
     if (st != FLUTTER_OK) return st;
     if ((st = flt_flap_wn(&x->c, x->om)) != FLUTTER_OK) return st;
     flt_flap_kmodel(&x->c, &x->km);
-    flt_pkmodel_section(&x->pm, &x->c, flt_flap_pkroots, 3, x->om, &x->km);
+    flt_pkmodel_section(&x->pm, &x->c, flt_flap_pkroots, 0, 3, x->om, &x->km);
     return FLUTTER_OK;
 }
 
@@ -6327,12 +6411,13 @@ static int flt_modal_D(const flt_modal *c, double U, double k, flutter_complex *
 }
 
 /* The modal p-k model: all roots p = s b / U (Im s >= 0) by QR. */
-static int flt_modal_pkroots(const void *model, double U, double k, flutter_complex *p)
+static int flt_modal_pkroots(const void *model, double U, double k, flutter_complex *p, flutter_complex *dp)
 {
     const flt_modal *c = (const flt_modal *)model;
     flutter_complex D[FLTI_NMAX * FLTI_NMAX], LU[FLTI_NMAX * FLTI_NMAX];
     double f = c->m->b / U;
     int i, st = flt_modal_D(c, U, k, D, LU);
+    (void)dp;   /* no derivatives: deriv = 0 */
     if (st != FLUTTER_OK) return st;
     if ((st = flt_eig(c->n, D, p)) != FLUTTER_OK) return st;
     for (i = 0; i < c->n; ++i) {
@@ -6431,6 +6516,7 @@ static int flt_modal_pk_setup(const flutter_modal *m, const flutter_options *o, 
     flt_modal_kmodel(&x->c, &x->km);
     x->pm.model = &x->c;
     x->pm.roots = flt_modal_pkroots;
+    x->pm.deriv = 0;
     x->pm.vec = flt_modal_pkvec;
     x->pm.near = flt_modal_pknear;
     x->pm.n = x->c.n;
