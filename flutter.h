@@ -2928,7 +2928,8 @@ typedef struct flt_fvec { float re, im; } flt_fvec;
 
 typedef struct flt_pkmodel {
     const void *model;
-    flt_pkroots_fn roots;   /* dp (NULL: not wanted) gets dp/dk at fixed u where deriv is set */
+    flt_pkroots_fn roots;   /* where deriv is set, dp (NULL: not wanted) gets dp/dk at fixed u
+                               (dp[2 i]) and dp/du at fixed k (dp[2 i + 1]) of each root */
     int deriv;
     flt_pkvec_fn vec;       /* NULL: continuity of the roots alone */
     flt_pknear_fn near;     /* the one root nearest *p and its shape from the start shape v (inverse
@@ -2978,7 +2979,7 @@ typedef struct flt_pkctx {
     double u;
     int rank, navoid, evals;
     const flutter_complex *avoid;
-    flutter_complex guess, p, dp;   /* dp = dp/dk of p, where have_dp */
+    flutter_complex guess, p, dp, dpu;   /* dp/dk and dp/du of p, where have_dp */
     int have_dp;
     flutter_complex *vec;   /* the mode's shape, or NULL */
     int vec_ok;             /* vec belongs to p */
@@ -2988,7 +2989,7 @@ typedef struct flt_pkctx {
    iteration where the mode has a shape to start from, else from all n roots. */
 static int flt_pk_at(flt_pkctx *c, double k, flutter_complex cur)
 {
-    flutter_complex roots[FLTI_NMAX], droots[FLTI_NMAX];
+    flutter_complex roots[FLTI_NMAX], droots[2 * FLTI_NMAX];
     double kq = k < c->m->kfloor ? c->m->kfloor : k;
     int st, i, want_dp = c->m->deriv && k >= c->m->kfloor;
     c->have_dp = 0;
@@ -3010,8 +3011,9 @@ static int flt_pk_at(flt_pkctx *c, double k, flutter_complex cur)
     i = flt_pk_pick(c->m->n, roots, c->rank, cur, c->avoid, c->navoid);
     if (i < 0) return FLUTTER_ENOCONV;
     c->p = roots[i];
-    if (want_dp && flt_cfinite(droots[i])) {
-        c->dp = droots[i];
+    if (want_dp && flt_cfinite(droots[2 * i]) && flt_cfinite(droots[2 * i + 1])) {
+        c->dp = droots[2 * i];
+        c->dpu = droots[2 * i + 1];
         c->have_dp = 1;
     }
     return flt_cfinite(c->p) ? FLUTTER_OK : FLUTTER_ENOCONV;
@@ -3069,16 +3071,30 @@ static int flt_pk_shape(flt_pkctx *c, double k, flutter_complex p)
     return c->m->vec(c->m->model, c->u, k < c->m->kfloor ? c->m->kfloor : k, p, c->vec);
 }
 
+/* ds/du of the mode (s = u p) along its fixed point k = Im p, from the last
+   evaluation's partials: dk/du = Im p_u / (1 - Im p_k), dp/du = p_u + p_k
+   dk/du; NaN without them (the sweep then extrapolates without slopes). */
+static void flt_pk_slope(const flt_pkctx *c, flutter_complex p, flutter_complex *dsdu)
+{
+    double den = 1.0 - c->dp.im;
+    if (!dsdu) return;
+    *dsdu = flt_c(flt_nan(), 0.0);
+    if (c->have_dp && den != 0.0) {
+        flutter_complex dpdu = flt_add(c->dpu, flt_scale(c->dp, c->dpu.im / den));
+        *dsdu = flt_add(p, flt_scale(dpdu, c->u));
+    }
+}
+
 static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int rank, flutter_complex p0,
                        const flutter_complex *avoid, int navoid, flutter_complex *vec, flutter_complex *p,
-                       int *iterations)
+                       int *iterations, flutter_complex *dsdu)
 {
     flt_pkctx c;
     flutter_complex cur = p0;
     double k = p0.im > 0.0 ? p0.im : 0.0, kprev = 0.0, hprev = 0.0, dprev = 0.0;
     int it, st, cap = r->max_iter / 2 > 0 ? r->max_iter / 2 : 1;
     c.m = m; c.u = u; c.rank = rank; c.avoid = avoid; c.navoid = navoid; c.evals = 0; c.guess = p0;
-    c.vec = vec; c.vec_ok = 0; c.dp = flt_c(0.0, 0.0); c.have_dp = 0;
+    c.vec = vec; c.vec_ok = 0; c.dp = c.dpu = flt_c(0.0, 0.0); c.have_dp = 0;
     for (it = 1; it <= cap; ++it) {
         double kn, fd, knext;
         int to_floor, newton;
@@ -3089,6 +3105,7 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int ra
             || (k <= m->kfloor && kn <= m->kfloor)) {
             *p = k <= m->kfloor && kn <= m->kfloor ? flt_c(cur.re, 0.0) : cur;
             if (iterations) *iterations = it;
+            flt_pk_slope(&c, *p, dsdu);
             return flt_pk_shape(&c, k, cur);
         }
         fd = c.dp.im;
@@ -3103,6 +3120,7 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int ra
             if (navoid == 0 && dprev != 0.0 && ad < FLUTTER_FABS(dprev) && ad * ad * ad <= r->tol * knext * dprev * dprev) {
                 *p = flt_add(cur, flt_scale(c.dp, dk));
                 if (iterations) *iterations = it;
+                flt_pk_slope(&c, *p, dsdu);
                 return flt_pk_shape(&c, knext, *p);
             }
             dprev = dk;
@@ -3120,6 +3138,7 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int ra
             if (FLUTTER_FABS(c.p.im) <= 1e-3 * flt_abs(c.p)) {
                 *p = flt_c(c.p.re, 0.0);
                 if (iterations) *iterations = it + 1;
+                flt_pk_slope(&c, *p, dsdu);
                 return flt_pk_shape(&c, m->kfloor, c.p);
             }
         }
@@ -3153,6 +3172,7 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int ra
         if ((st = flt_pk_h(&c, kr, &hl)) != FLUTTER_OK) return st;
         *p = c.p;
         if (iterations) *iterations = cap + c.evals - used;
+        flt_pk_slope(&c, *p, dsdu);
         c.vec = vec;
         c.vec_ok = 0;
         return flt_pk_shape(&c, kr, c.p);
@@ -3176,10 +3196,10 @@ static int flt_pk_at_speed(const flt_pkmodel *m, const flt_opts *r, double u, fl
     int n = m->n, st, i, j, it;
     for (i = 0; i < n; ++i) {
         flutter_complex p0 = flt_c(0.0, m->wn[i] / u);
-        if ((st = flt_pk_mode(m, r, u, i, p0, 0, 0, 0, &p[i], &it)) != FLUTTER_OK) return st;
+        if ((st = flt_pk_mode(m, r, u, i, p0, 0, 0, 0, &p[i], &it, 0)) != FLUTTER_OK) return st;
         for (j = 0; j < i; ++j)
             if (flt_pk_same(p[i], p[j])) break;
-        if (j < i && (st = flt_pk_mode(m, r, u, -1, p0, p, i, 0, &p[i], &it)) != FLUTTER_OK) return st;
+        if (j < i && (st = flt_pk_mode(m, r, u, -1, p0, p, i, 0, &p[i], &it, 0)) != FLUTTER_OK) return st;
         modes[i].freq = u * p[i].im * m->fscale;
         modes[i].decay = u * p[i].re * m->fscale;
         modes[i].k = p[i].im;
@@ -3215,9 +3235,10 @@ static void flt_fvec_put(int n, const flutter_complex *v, flt_fvec *f)
 }
 
 static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const flutter_complex *g, int loosely,
-                        const flt_fvec *vc, flt_fvec *vt, flutter_complex *z, int *it, int *shared)
+                        const flt_fvec *vc, flt_fvec *vt, flutter_complex *z, flutter_complex *dz, int *it,
+                        int *shared)
 {
-    flutter_complex p, others[FLTI_NMAX], v[FLTI_NMAX], *pv = vc ? v : 0;
+    flutter_complex p, others[FLTI_NMAX], v[FLTI_NMAX], *pv = vc ? v : 0, dzs[FLTI_NMAX];
     flt_opts loose = *r;
     int n = m->n, i, q, st, pass;
     *shared = 0;
@@ -3225,12 +3246,12 @@ static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const
     for (i = 0; i < n; ++i) {
         int close;
         if (vc) flt_fvec_get(n, &vc[i * n], v);
-        st = flt_pk_mode(m, &loose, u, -1, flt_scale(g[i], 1.0 / u), 0, 0, pv, &p, &it[i]);
+        st = flt_pk_mode(m, &loose, u, -1, flt_scale(g[i], 1.0 / u), 0, 0, pv, &p, &it[i], &dzs[i]);
         if (st != FLUTTER_OK) return st;
         z[i] = flt_scale(p, u);
         close = loose.tol > r->tol && FLUTTER_FABS(z[i].re) <= 1e-5 * flt_abs(z[i]);
         if (close) {
-            if ((st = flt_pk_mode(m, r, u, -1, p, 0, 0, pv, &p, &it[i])) != FLUTTER_OK) return st;
+            if ((st = flt_pk_mode(m, r, u, -1, p, 0, 0, pv, &p, &it[i], &dzs[i])) != FLUTTER_OK) return st;
             z[i] = flt_scale(p, u);
         }
         if (vc) flt_fvec_put(n, v, &vt[i * n]);
@@ -3241,7 +3262,8 @@ static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const
             close = q != i && flt_abs(flt_sub(z[i], z[q])) <= 1e-4 * (flt_abs(z[i]) + flt_abs(z[q]));
         if (!close) continue;
         if (vc) flt_fvec_get(n, &vt[i * n], v);
-        if ((st = flt_pk_mode(m, r, u, -1, flt_scale(z[i], 1.0 / u), 0, 0, pv, &p, &it[i])) != FLUTTER_OK) return st;
+        st = flt_pk_mode(m, r, u, -1, flt_scale(z[i], 1.0 / u), 0, 0, pv, &p, &it[i], &dzs[i]);
+        if (st != FLUTTER_OK) return st;
         z[i] = flt_scale(p, u);
         if (vc) flt_fvec_put(n, v, &vt[i * n]);
     }
@@ -3254,7 +3276,7 @@ static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const
                 lose = flt_abs(flt_sub(g[i], z[i])) >= flt_abs(flt_sub(g[q], z[q])) ? i : q;
                 for (e = 0; e < n; ++e)
                     if (e != lose) others[no++] = flt_scale(z[e], 1.0 / u);
-                st = flt_pk_mode(m, r, u, -1, flt_scale(g[lose], 1.0 / u), others, no, pv, &p, &it[lose]);
+                st = flt_pk_mode(m, r, u, -1, flt_scale(g[lose], 1.0 / u), others, no, pv, &p, &it[lose], &dzs[lose]);
                 if (st == FLUTTER_ENOCONV) { *shared = 1; continue; }
                 if (st != FLUTTER_OK) return st;
                 z[lose] = flt_scale(p, u);
@@ -3266,6 +3288,8 @@ static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const
     for (i = 0; i < n; ++i)
         for (q = i + 1; q < n; ++q)
             if (flt_pk_same(z[i], z[q])) *shared = 1;
+    if (dz)
+        for (i = 0; i < n; ++i) dz[i] = dzs[i];
     return FLUTTER_OK;
 }
 
@@ -3319,7 +3343,7 @@ static double flt_fmac(int n, const flt_fvec *u, const flt_fvec *v)
 
 /* The MAC check: relabel where another mode's new shape correlates clearly
    better with this mode's last shape. vc, vt: n shapes of n entries. */
-static void flt_pk_mac(int n, const flt_fvec *vc, flutter_complex *zt, flt_fvec *vt)
+static void flt_pk_mac(int n, const flt_fvec *vc, flutter_complex *zt, flutter_complex *dzt, flt_fvec *vt)
 {
     int i, q, e;
     for (i = 0; i < n; ++i) {
@@ -3332,6 +3356,9 @@ static void flt_pk_mac(int n, const flt_fvec *vc, flutter_complex *zt, flt_fvec 
                 flutter_complex t = zt[i];
                 zt[i] = zt[q];
                 zt[q] = t;
+                t = dzt[i];
+                dzt[i] = dzt[q];
+                dzt[q] = t;
                 for (e = 0; e < n; ++e) {
                     flt_fvec tv = vt[i * n + e];
                     vt[i * n + e] = vt[q * n + e];
@@ -3357,7 +3384,7 @@ static int flt_pkbr_decay(void *user, double u, double *fx)
     flt_pkbr *b = (flt_pkbr *)user;
     double t = (u - b->u0) / (b->u1 - b->u0);
     flutter_complex zg = flt_add(b->z0, flt_scale(flt_sub(b->z1, b->z0), t));
-    int it, st = flt_pk_mode(b->m, b->r, u, -1, flt_scale(zg, 1.0 / u), 0, 0, 0, &b->p, &it);
+    int it, st = flt_pk_mode(b->m, b->r, u, -1, flt_scale(zg, 1.0 / u), 0, 0, 0, &b->p, &it, 0);
     if (st != FLUTTER_OK) return st;
     *fx = u * b->p.re;
     return FLUTTER_OK;
@@ -3448,15 +3475,19 @@ FLTI_NOINLINE static int flt_pk_kstep(const flt_pkmodel *m, const flt_opts *r, d
 }
 
 /* When to look for a hump inside a speed step whose decays dc, dt (< 0)
-   keep their sign: with a cheap K branch (derivatives, the section) where
-   the decay comes within its own change of zero; else only where the
+   keep their sign: with the decays' slopes sc, st (a model with
+   derivatives; NaN without) where their cubic Hermite comes back toward
+   zero inside (the K engine's test); with a cheap K branch but no slopes
+   where the decay comes within its own change of zero; else only where the
    parabola through the last three decays (dp at up; dp > 0 without one)
    peaks inside the step across zero or within its curvature times the
    step squared of it, each look costing an eigenvalue solve or more. */
-static int flt_pk_near_zero(const flt_pkmodel *m, double dp, double up, double dc, double uc, double dt, double ut)
+static int flt_pk_near_zero(const flt_pkmodel *m, double dp, double up, double dc, double uc, double dt, double ut,
+                            double sc, double st)
 {
     double curv, fv, h = ut - uc;
     if (!m->km) return 0;
+    if (flt_finite(sc) && flt_finite(st)) return flt_hermite_toward(dc, sc * h, dt, st * h, 0);
     if (m->km->deriv) return FLUTTER_FABS(dc) < FLUTTER_FABS(dt - dc) || FLUTTER_FABS(dt) < FLUTTER_FABS(dt - dc);
     if (dp > 0.0 || !flt_parabola_vertex(up, dp, uc, dc, ut, dt, &fv, &curv) || !(curv < 0.0)) return 0;
     return fv >= 0.0 || FLUTTER_FABS(fv) < FLUTTER_FABS(curv) * h * h;
@@ -3495,6 +3526,63 @@ FLTI_NOINLINE static int flt_pk_marks(const flt_pkmodel *m, const flt_opts *r, d
     return FLUTTER_OK;
 }
 
+/* The K-method's lowest onset as the p-k sweep's target, where its K
+   branches are cheap (as flt_pk_marks). Every p-k neutral point p = ik in
+   the options' k range is a K crossing, so no hump lies below the lowest K
+   onset: the sweep walks to it and checks that a mode it followed arrives
+   there, instead of bracketing and refining the onset itself. *use:
+   FLTI_PKT_AT (*x the target, above u0 and within v_max), FLTI_PKT_NONE (no
+   K onset up to v_max: nothing to look for), FLTI_PKT_MARKS (below u0, an
+   unstable start, or no cheap K branches with hump marks wanted: the landmarks
+   instead; flt_pk_marks decides). */
+enum { FLTI_PKT_NONE, FLTI_PKT_AT, FLTI_PKT_MARKS };
+
+FLTI_NOINLINE static int flt_pk_target(const flt_pkmodel *m, const flt_opts *r, double u0, flt_cross *x, int *use)
+{
+    flutter_complex ws[FLTI_KSLOTS * 4];
+    flt_sink w;
+    int st;
+    *use = FLTI_PKT_MARKS;
+    if (!m->km || !m->km->deriv || m->km->n > 2) return FLUTTER_OK;
+    flt_sink_init(&w);
+    if ((st = flt_k_solve(m->km, r, &w, ws)) != FLUTTER_OK) return st;
+    if (w.unstable_start) return FLUTTER_OK;
+    if (!w.have_best || w.best.speed > r->v_max * m->uref) {
+        *use = FLTI_PKT_NONE;
+        return FLUTTER_OK;
+    }
+    if (!(w.best.speed > u0 * (1.0 + 1e-9))) return FLUTTER_OK;
+    *x = w.best;
+    *use = FLTI_PKT_AT;
+    return FLUTTER_OK;
+}
+
+/* The modes' roots (as s = u p) at ut predicted from the last accepted
+   speeds: the cubic Hermite through (up, zp, dzp) and (uc, zc, dzc) where
+   both have slopes ds/du (a model with derivatives), the tangent at uc
+   where only it has, else the line through the two (zc alone at the
+   start, have_p 0). Near flutter the modes curve: the Hermite's miss is
+   about half the line's, so about half as many steps are halved. */
+static void flt_pk_predict(int n, int have_p, double up, const flutter_complex *zp, const flutter_complex *dzp,
+                           double uc, const flutter_complex *zc, const flutter_complex *dzc, double ut,
+                           flutter_complex *pred)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        int sc = flt_cfinite(dzc[i]), sp = have_p && flt_cfinite(dzp[i]);
+        if (sc && sp) {
+            double h = uc - up, t = (ut - up) / h, t2 = t * t, t3 = t2 * t;
+            pred[i] = flt_add(flt_add(flt_scale(zp[i], 2.0 * t3 - 3.0 * t2 + 1.0),
+                                      flt_scale(dzp[i], h * (t3 - 2.0 * t2 + t))),
+                              flt_add(flt_scale(zc[i], 3.0 * t2 - 2.0 * t3), flt_scale(dzc[i], h * (t3 - t2))));
+        } else if (sc) {
+            pred[i] = flt_add(zc[i], flt_scale(dzc[i], ut - uc));
+        } else {
+            pred[i] = have_p ? flt_add(zc[i], flt_scale(flt_sub(zc[i], zp[i]), (ut - uc) / (uc - up))) : zc[i];
+        }
+    }
+}
+
 /* The speed sweep of every p-k method: the v_points grid walked
    FLTI_COARSE steps at a time; a doubtful step is halved (down to one grid
    step) and the step grows back after each accepted one. Each step starts
@@ -3510,33 +3598,67 @@ FLTI_NOINLINE static int flt_pk_marks(const flt_pkmodel *m, const flt_opts *r, d
 static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, int want_all, flt_fvec *vc,
                         flt_fvec *vt, double *lost)
 {
-    flutter_complex zc[FLTI_NMAX], zt[FLTI_NMAX], zp[FLTI_NMAX], pred[FLTI_NMAX], g[FLTI_NMAX], p;
+    flutter_complex zc[FLTI_NMAX], zt[FLTI_NMAX], zp[FLTI_NMAX], pred[FLTI_NMAX], g[FLTI_NMAX], p, sT;
+    flutter_complex dzc[FLTI_NMAX], dzt[FLTI_NMAX], dzp[FLTI_NMAX];
+    flt_opts loose = *r;
     double uc = r->v_min * m->uref, up = 0.0, marks[FLTI_PK_MARKS];
     int n = m->n, i, st, it[FLTI_NMAX], jc = 0, jp = -1, step = FLTI_COARSE, shared, nmarks = 0, im = 0;
+    int use = FLTI_PKT_MARKS, iT = -1;
+    flt_cross xT;
     *lost = FLTI_HUGE;
     if (!m->vec) vc = vt = 0;
+    if (loose.tol < 1e-6) loose.tol = 1e-6;
     for (i = 0; i < n; ++i) {
+        /* to 1e-6 as a sweep point, to the tolerance where the decay is near zero */
         flutter_complex v[FLTI_NMAX];
-        st = flt_pk_mode(m, r, uc, i, flt_c(0.0, m->wn[i] / uc), 0, 0, vc ? v : 0, &p, &it[i]);
+        st = flt_pk_mode(m, &loose, uc, i, flt_c(0.0, m->wn[i] / uc), 0, 0, vc ? v : 0, &p, &it[i], &dzc[i]);
+        if (st == FLUTTER_OK && loose.tol > r->tol && FLUTTER_FABS(p.re) <= 1e-5 * flt_abs(p))
+            st = flt_pk_mode(m, r, uc, i, p, 0, 0, vc ? v : 0, &p, &it[i], &dzc[i]);
         if (st != FLUTTER_OK) return st;
         if (vc) flt_fvec_put(n, v, &vc[i * n]);
         zc[i] = flt_scale(p, uc);
         if (zc[i].re > 0.0) w->unstable_start = 1;
     }
     if (w->unstable_start && !want_all) return FLUTTER_OK;
-    if (!want_all && (st = flt_pk_marks(m, r, marks, &nmarks)) != FLUTTER_OK) return st;
+    if (!want_all) {
+        if ((st = flt_pk_target(m, r, uc, &xT, &use)) != FLUTTER_OK) return st;
+        if (use == FLTI_PKT_MARKS && (st = flt_pk_marks(m, r, marks, &nmarks)) != FLUTTER_OK) return st;
+    }
+    sT = use == FLTI_PKT_AT ? flt_c(0.0, xT.speed * xT.k) : flt_c(0.0, 0.0);
     while (jc < r->v_points) {
-        int jt = jc + step < r->v_points ? jc + step : r->v_points;
+        int jt = jc + step < r->v_points ? jc + step : r->v_points, at_t = 0;
         double ut = flt_sweep_v(r, jt) * m->uref;
+        if (use == FLTI_PKT_AT && ut >= xT.speed) {
+            /* the step reaches the K onset: its root there is known, so a
+               step that cannot follow the mode to it is halved unsolved */
+            double sep = FLTI_HUGE, miss;
+            int q;
+            ut = xT.speed;
+            at_t = 1;
+            flt_pk_predict(n, jp >= 0, up, zp, dzp, uc, zc, dzc, ut, pred);
+            iT = 0;
+            for (i = 1; i < n; ++i)
+                if (flt_abs2(flt_sub(pred[i], sT)) < flt_abs2(flt_sub(pred[iT], sT))) iT = i;
+            for (i = 0; i < n; ++i)
+                for (q = 0; q < n; ++q) {
+                    double d = q == i ? FLTI_HUGE : flt_abs2(flt_sub(zc[i], zc[q]));
+                    if (d < sep) sep = d;
+                    d = q == iT ? FLTI_HUGE : flt_abs2(flt_sub(sT, pred[q]));
+                    if (d < sep) sep = d;
+                }
+            miss = flt_abs2(flt_sub(sT, pred[iT]));
+            if (jt - jc > 1 && miss > 0.09 * sep) {
+                step = (jt - jc) / 2;
+                continue;
+            }
+        }
         while (im < nmarks && marks[im] <= uc) ++im;
         if (im < nmarks && marks[im] < ut) {
             /* a narrow hump inside this step: the modes at its middle */
             double L = marks[im++];
-            for (i = 0; i < n; ++i) {
-                pred[i] = jp >= 0 ? flt_add(zc[i], flt_scale(flt_sub(zc[i], zp[i]), (L - uc) / (uc - up))) : zc[i];
-                g[i] = pred[i].im < 0.0 ? zc[i] : pred[i];
-            }
-            if ((st = flt_pk_trial(m, r, L, g, 1, 0, 0, zt, it, &shared)) != FLUTTER_OK) return st;
+            flt_pk_predict(n, jp >= 0, up, zp, dzp, uc, zc, dzc, L, pred);
+            for (i = 0; i < n; ++i) g[i] = pred[i].im < 0.0 ? zc[i] : pred[i];
+            if ((st = flt_pk_trial(m, r, L, g, 1, 0, 0, zt, 0, it, &shared)) != FLUTTER_OK) return st;
             for (i = 0; i < n && !shared; ++i) {
                 flt_cross xm[2];
                 int found;
@@ -3550,15 +3672,32 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
             }
             if (w->have_best) return FLUTTER_OK;
         }
-        for (i = 0; i < n; ++i) {
-            pred[i] = jp >= 0 ? flt_add(zc[i], flt_scale(flt_sub(zc[i], zp[i]), (ut - uc) / (uc - up))) : zc[i];
-            /* start from the extrapolated root: two or three iterations fewer */
-            g[i] = pred[i].im < 0.0 ? zc[i] : pred[i];
-        }
-        if ((st = flt_pk_trial(m, r, ut, g, 1, vc, vt, zt, it, &shared)) != FLUTTER_OK) return st;
-        if (vc && !shared) flt_pk_mac(n, vc, zt, vt);
+        flt_pk_predict(n, jp >= 0, up, zp, dzp, uc, zc, dzc, ut, pred);
+        /* start from the extrapolated root: two or three iterations fewer */
+        for (i = 0; i < n; ++i) g[i] = pred[i].im < 0.0 ? zc[i] : pred[i];
+        if (at_t) g[iT] = sT;
+        if ((st = flt_pk_trial(m, r, ut, g, 1, vc, vt, zt, dzt, it, &shared)) != FLUTTER_OK) return st;
+        if (vc && !shared) flt_pk_mac(n, vc, zt, dzt, vt);
         if (jt - jc > 1 && flt_pk_doubtful(n, jp >= 0 ? zp : 0, up, zc, uc, zt, ut, pred, shared)) {
             step = (jt - jc) / 2;
+            continue;
+        }
+        if (at_t) {
+            /* confirmed: the mode followed to the K onset is there, stable
+               before it, and no other mode changed sign in the step */
+            int ok = !shared && zc[iT].re < 0.0 && flt_abs(flt_sub(zt[iT], sT)) <= 1e-6 * flt_abs(sT);
+            for (i = 0; i < n && ok; ++i)
+                if (i != iT && (zc[i].re < 0.0) != (zt[i].re < 0.0)) ok = 0;
+            if (ok) {
+                xT.branch = iT;
+                xT.onset = 1;
+                xT.divergence = 0;
+                flt_record(w, &xT);
+                return FLUTTER_OK;
+            }
+            /* not this sweep's onset: on along the grid, with the landmarks */
+            use = FLTI_PKT_MARKS;
+            if ((st = flt_pk_marks(m, r, marks, &nmarks)) != FLUTTER_OK) return st;
             continue;
         }
         if (shared) {
@@ -3569,7 +3708,11 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
             flt_cross x, xh[2];
             int onset = zc[i].re < 0.0 && zt[i].re >= 0.0, found, nh, q;
             double dc = zc[i].re, dt = zt[i].re;
-            if ((dc < 0.0) == (dt < 0.0) && dc < 0.0 && flt_pk_near_zero(m, jp >= 0 ? zp[i].re : 1.0, up, dc, uc, dt, ut)) {
+            double kc = zc[i].im / uc, kt = zt[i].im / ut;
+            /* the K solve found no onset below the target: no hump with k in its range */
+            int covered = use != FLTI_PKT_MARKS && kc >= r->k_min && kc <= r->k_max && kt >= r->k_min && kt <= r->k_max;
+            if ((dc < 0.0) == (dt < 0.0) && dc < 0.0 && !covered
+                && flt_pk_near_zero(m, jp >= 0 ? zp[i].re : 1.0, up, dc, uc, dt, ut, dzc[i].re, dzt[i].re)) {
                 /* stable at both ends, near zero: a hump inside the step? */
                 st = flt_pk_kstep(m, r, uc, zc[i].im / uc, ut, zt[i].im / ut, 1, xh, &nh);
                 if (st != FLUTTER_OK) return st;
@@ -3610,6 +3753,8 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
         for (i = 0; i < n; ++i) {
             zp[i] = zc[i];
             zc[i] = zt[i];
+            dzp[i] = dzc[i];
+            dzc[i] = dzt[i];
         }
         if (vc) {
             flt_fvec *t = vc;
@@ -3644,7 +3789,7 @@ static int flt_pk_follow(const flt_pkmodel *m, const flt_opts *r, double u0, con
         double ut = FLUTTER_FABS(u1 - uc) <= FLUTTER_FABS(h) * (1.0 + 1e-12) ? u1 : uc + h;
         int doubt;
         if (++trials > 2 * (1 << FLTI_FOLLOW_DEPTH) + 8) return FLUTTER_ENOCONV;
-        if ((st = flt_pk_trial(m, r, ut, zc, 0, 0, 0, z1, it, &shared)) != FLUTTER_OK) return st;
+        if ((st = flt_pk_trial(m, r, ut, zc, 0, 0, 0, z1, 0, it, &shared)) != FLUTTER_OK) return st;
         doubt = shared;
         for (i = 0; i < n && !doubt; ++i) {
             double sep = FLTI_HUGE;
@@ -5069,8 +5214,9 @@ static void flt_sec_bk(const flt_sec *s, const flt_opts *r, double k, flutter_co
    det[p^2 M + (1 + i g) K / V^2 - B(k)] = 0, a quadratic in P = p^2,
    A2 P^2 + A1 P + A0 = 0. Structural damping o->g as (1 + i g) K, so that
    at p = ik this is the K-method's determinant with available damping g.
-   With dz (Theodorsen's aerodynamics above the floor) dp/dk at fixed V:
-   P' = -(A1' P + A0') / (2 A2 P + A1), p' = P' / (2 p). */
+   With dz (Theodorsen's aerodynamics above the floor) dz[2 i] = dp/dk at
+   fixed V and dz[2 i + 1] = dp/dV at fixed k: for either, P' = -(A1' P +
+   A0') / (2 A2 P + A1) and p' = P' / (2 p); K / V^2 is all that depends on V. */
 static int flt_sec_pkroots(const void *model, double V, double k, flutter_complex *z, flutter_complex *dz)
 {
     const flt_sec *s = (const flt_sec *)model;
@@ -5099,15 +5245,23 @@ static int flt_sec_pkroots(const void *model, double V, double k, flutter_comple
         if (!flt_cfinite(z[i])) return FLUTTER_ENOCONV;
     }
     if (dz) {
+        double dw = -2.0 * iv2 / V;   /* d(1/V^2)/dV */
+        flutter_complex d1v = flt_c(s->mu * s->s2 * dw, r->g * s->mu * s->s2 * dw);
+        flutter_complex d2v = flt_c(s->mu * s->r2 * dw, r->g * s->mu * s->r2 * dw);
         flutter_complex dA1 = flt_sub(flt_scale(flt_add(dB[1], dB[2]), mx),
                                       flt_add(flt_scale(dB[3], s->mu), flt_scale(dB[0], s->mu * s->r2)));
         flutter_complex dA0 = flt_add(flt_add(flt_mul(dB[0], d2), flt_mul(d1, dB[3])),
                                       flt_add(flt_mul(dB[1], B[2]), flt_mul(B[1], dB[2])));
+        flutter_complex vA1 = flt_add(flt_scale(d2v, s->mu), flt_scale(d1v, s->mu * s->r2));
+        flutter_complex vA0 = flt_add(flt_mul(d1v, d2), flt_mul(d1, d2v));
         dA0 = flt_scale(dA0, -1.0);
         for (i = 0; i < 2; ++i) {
-            flutter_complex Pp = flt_div(flt_add(flt_mul(dA1, P[i]), dA0), flt_add(flt_scale(P[i], 2.0 * A2), A1));
-            dz[i] = flt_div(flt_scale(Pp, -0.5), z[i]);
-            if (!flt_cfinite(dz[i])) dz[i] = flt_c(flt_nan(), 0.0);   /* unusable: flt_pk_at drops it */
+            /* -1 / ((2 A2 P + A1) 2 p), shared by both partials */
+            flutter_complex f = flt_div(flt_c(-0.5, 0.0), flt_mul(flt_add(flt_scale(P[i], 2.0 * A2), A1), z[i]));
+            dz[2 * i] = flt_mul(flt_add(flt_mul(dA1, P[i]), dA0), f);
+            dz[2 * i + 1] = flt_mul(flt_add(flt_mul(vA1, P[i]), vA0), f);
+            if (!flt_cfinite(dz[2 * i]) || !flt_cfinite(dz[2 * i + 1]))
+                dz[2 * i] = dz[2 * i + 1] = flt_c(flt_nan(), 0.0);   /* unusable: flt_pk_at drops them */
         }
     }
     return FLUTTER_OK;
