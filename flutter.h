@@ -3085,9 +3085,25 @@ static void flt_pk_slope(const flt_pkctx *c, flutter_complex p, flutter_complex 
     }
 }
 
-static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int rank, flutter_complex p0,
-                       const flutter_complex *avoid, int navoid, flutter_complex *vec, flutter_complex *p,
-                       int *iterations, flutter_complex *dsdu)
+/* A mode's fixed point: p, its slope ds/du (flt_pk_slope), the root
+   evaluations it took, and whether it meets the options' tolerance (exact)
+   as well as the tolerance it was asked for. */
+typedef struct flt_pkres {
+    flutter_complex p, dsdu;
+    int iterations, exact;
+} flt_pkres;
+
+static int flt_pk_done(flt_pkctx *c, flt_pkres *res, flutter_complex p, int it, double k, int exact)
+{
+    res->p = p;
+    res->iterations = it;
+    res->exact = exact;
+    flt_pk_slope(c, p, &res->dsdu);
+    return flt_pk_shape(c, k, p);
+}
+
+static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double tol, double u, int rank, flutter_complex p0,
+                       const flutter_complex *avoid, int navoid, flutter_complex *vec, flt_pkres *res)
 {
     flt_pkctx c;
     flutter_complex cur = p0;
@@ -3101,12 +3117,10 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int ra
         if ((st = flt_pk_at(&c, k, cur)) != FLUTTER_OK) return st;
         kn = c.p.im;
         cur = c.p;
-        if (FLUTTER_FABS(kn - k) <= r->tol * FLUTTER_FABS(kn) || kn == k
-            || (k <= m->kfloor && kn <= m->kfloor)) {
-            *p = k <= m->kfloor && kn <= m->kfloor ? flt_c(cur.re, 0.0) : cur;
-            if (iterations) *iterations = it;
-            flt_pk_slope(&c, *p, dsdu);
-            return flt_pk_shape(&c, k, cur);
+        if (FLUTTER_FABS(kn - k) <= tol * FLUTTER_FABS(kn) || kn == k || (k <= m->kfloor && kn <= m->kfloor)) {
+            int floor = k <= m->kfloor && kn <= m->kfloor;
+            return flt_pk_done(&c, res, floor ? flt_c(cur.re, 0.0) : cur, it, k,
+                               floor || FLUTTER_FABS(kn - k) <= r->tol * FLUTTER_FABS(kn));
         }
         fd = c.dp.im;
         knext = flt_pk_next_k(it, k, kn, c.have_dp ? &fd : 0, m->kfloor, &kprev, &hprev, &to_floor, &newton);
@@ -3117,12 +3131,9 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int ra
                early (not while avoiding other modes' roots, which are
                told apart only where they were evaluated) */
             double dk = knext - k, ad = FLUTTER_FABS(dk);
-            if (navoid == 0 && dprev != 0.0 && ad < FLUTTER_FABS(dprev) && ad * ad * ad <= r->tol * knext * dprev * dprev) {
-                *p = flt_add(cur, flt_scale(c.dp, dk));
-                if (iterations) *iterations = it;
-                flt_pk_slope(&c, *p, dsdu);
-                return flt_pk_shape(&c, knext, *p);
-            }
+            if (navoid == 0 && dprev != 0.0 && ad < FLUTTER_FABS(dprev) && ad * ad * ad <= tol * knext * dprev * dprev)
+                return flt_pk_done(&c, res, flt_add(cur, flt_scale(c.dp, dk)), it, knext,
+                                   ad * ad * ad <= r->tol * knext * dprev * dprev);
             dprev = dk;
         } else {
             dprev = 0.0;
@@ -3135,12 +3146,8 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int ra
                1e-3 at the floor is aperiodic to the model's resolution:
                take it, with Im p = 0. */
             if ((st = flt_pk_at(&c, m->kfloor, cur)) != FLUTTER_OK) return st;
-            if (FLUTTER_FABS(c.p.im) <= 1e-3 * flt_abs(c.p)) {
-                *p = flt_c(c.p.re, 0.0);
-                if (iterations) *iterations = it + 1;
-                flt_pk_slope(&c, *p, dsdu);
-                return flt_pk_shape(&c, m->kfloor, c.p);
-            }
+            if (FLUTTER_FABS(c.p.im) <= 1e-3 * flt_abs(c.p))
+                return flt_pk_done(&c, res, flt_c(c.p.re, 0.0), it + 1, m->kfloor, 1);
         }
     }
     {
@@ -3167,15 +3174,12 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double u, int ra
             hl = hk;
         }
         if (best == NGRID) return FLUTTER_ENOCONV;
-        st = flt_brent(flt_pk_h, &c, ka, kb, ha, hb, r->tol, brent_cap, &kr);
+        st = flt_brent(flt_pk_h, &c, ka, kb, ha, hb, tol, brent_cap, &kr);
         if (st != FLUTTER_OK) return st;
         if ((st = flt_pk_h(&c, kr, &hl)) != FLUTTER_OK) return st;
-        *p = c.p;
-        if (iterations) *iterations = cap + c.evals - used;
-        flt_pk_slope(&c, *p, dsdu);
         c.vec = vec;
         c.vec_ok = 0;
-        return flt_pk_shape(&c, kr, c.p);
+        return flt_pk_done(&c, res, c.p, cap + c.evals - used, kr, tol <= r->tol);
     }
 }
 
@@ -3193,13 +3197,17 @@ static int flt_pk_same(flutter_complex a, flutter_complex b)
 static int flt_pk_at_speed(const flt_pkmodel *m, const flt_opts *r, double u, flutter_mode *modes)
 {
     flutter_complex p[FLTI_NMAX];
+    flt_pkres x;
     int n = m->n, st, i, j, it;
     for (i = 0; i < n; ++i) {
         flutter_complex p0 = flt_c(0.0, m->wn[i] / u);
-        if ((st = flt_pk_mode(m, r, u, i, p0, 0, 0, 0, &p[i], &it, 0)) != FLUTTER_OK) return st;
+        if ((st = flt_pk_mode(m, r, r->tol, u, i, p0, 0, 0, 0, &x)) != FLUTTER_OK) return st;
+        p[i] = x.p;
         for (j = 0; j < i; ++j)
             if (flt_pk_same(p[i], p[j])) break;
-        if (j < i && (st = flt_pk_mode(m, r, u, -1, p0, p, i, 0, &p[i], &it, 0)) != FLUTTER_OK) return st;
+        if (j < i && (st = flt_pk_mode(m, r, r->tol, u, -1, p0, p, i, 0, &x)) != FLUTTER_OK) return st;
+        p[i] = x.p;
+        it = x.iterations;
         modes[i].freq = u * p[i].im * m->fscale;
         modes[i].decay = u * p[i].re * m->fscale;
         modes[i].k = p[i].im;
@@ -3238,33 +3246,38 @@ static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const
                         const flt_fvec *vc, flt_fvec *vt, flutter_complex *z, flutter_complex *dz, int *it,
                         int *shared)
 {
-    flutter_complex p, others[FLTI_NMAX], v[FLTI_NMAX], *pv = vc ? v : 0, dzs[FLTI_NMAX];
-    flt_opts loose = *r;
-    int n = m->n, i, q, st, pass;
+    flutter_complex others[FLTI_NMAX], v[FLTI_NMAX], *pv = vc ? v : 0, dzs[FLTI_NMAX];
+    flt_pkres x;
+    double loose = loosely && r->tol < 1e-6 ? 1e-6 : r->tol;
+    int n = m->n, i, q, st, pass, exact[FLTI_NMAX];
     *shared = 0;
-    if (loosely && loose.tol < 1e-6) loose.tol = 1e-6;
     for (i = 0; i < n; ++i) {
-        int close;
         if (vc) flt_fvec_get(n, &vc[i * n], v);
-        st = flt_pk_mode(m, &loose, u, -1, flt_scale(g[i], 1.0 / u), 0, 0, pv, &p, &it[i], &dzs[i]);
+        st = flt_pk_mode(m, r, loose, u, -1, flt_scale(g[i], 1.0 / u), 0, 0, pv, &x);
         if (st != FLUTTER_OK) return st;
-        z[i] = flt_scale(p, u);
-        close = loose.tol > r->tol && FLUTTER_FABS(z[i].re) <= 1e-5 * flt_abs(z[i]);
-        if (close) {
-            if ((st = flt_pk_mode(m, r, u, -1, p, 0, 0, pv, &p, &it[i], &dzs[i])) != FLUTTER_OK) return st;
-            z[i] = flt_scale(p, u);
+        if (!x.exact && x.p.re * x.p.re <= 1e-10 * flt_abs2(x.p)) {
+            /* a decay near zero: its sign to the tolerance */
+            if ((st = flt_pk_mode(m, r, r->tol, u, -1, x.p, 0, 0, pv, &x)) != FLUTTER_OK) return st;
         }
+        z[i] = flt_scale(x.p, u);
+        dzs[i] = x.dsdu;
+        it[i] = x.iterations;
+        exact[i] = x.exact;
         if (vc) flt_fvec_put(n, v, &vt[i * n]);
     }
-    for (i = 0; i < n && loose.tol > r->tol; ++i) {
+    for (i = 0; i < n; ++i) {
         int close = 0;
+        if (exact[i]) continue;
         for (q = 0; q < n && !close; ++q)
             close = q != i && flt_abs(flt_sub(z[i], z[q])) <= 1e-4 * (flt_abs(z[i]) + flt_abs(z[q]));
         if (!close) continue;
         if (vc) flt_fvec_get(n, &vt[i * n], v);
-        st = flt_pk_mode(m, r, u, -1, flt_scale(z[i], 1.0 / u), 0, 0, pv, &p, &it[i], &dzs[i]);
+        st = flt_pk_mode(m, r, r->tol, u, -1, flt_scale(z[i], 1.0 / u), 0, 0, pv, &x);
         if (st != FLUTTER_OK) return st;
-        z[i] = flt_scale(p, u);
+        z[i] = flt_scale(x.p, u);
+        dzs[i] = x.dsdu;
+        it[i] = x.iterations;
+        exact[i] = 1;
         if (vc) flt_fvec_put(n, v, &vt[i * n]);
     }
     for (pass = 0; pass < 2; ++pass) {
@@ -3276,10 +3289,12 @@ static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const
                 lose = flt_abs(flt_sub(g[i], z[i])) >= flt_abs(flt_sub(g[q], z[q])) ? i : q;
                 for (e = 0; e < n; ++e)
                     if (e != lose) others[no++] = flt_scale(z[e], 1.0 / u);
-                st = flt_pk_mode(m, r, u, -1, flt_scale(g[lose], 1.0 / u), others, no, pv, &p, &it[lose], &dzs[lose]);
+                st = flt_pk_mode(m, r, r->tol, u, -1, flt_scale(g[lose], 1.0 / u), others, no, pv, &x);
                 if (st == FLUTTER_ENOCONV) { *shared = 1; continue; }
                 if (st != FLUTTER_OK) return st;
-                z[lose] = flt_scale(p, u);
+                z[lose] = flt_scale(x.p, u);
+                dzs[lose] = x.dsdu;
+                it[lose] = x.iterations;
                 if (vc) flt_fvec_put(n, v, &vt[lose * n]);
                 again = 1;
             }
@@ -3384,8 +3399,10 @@ static int flt_pkbr_decay(void *user, double u, double *fx)
     flt_pkbr *b = (flt_pkbr *)user;
     double t = (u - b->u0) / (b->u1 - b->u0);
     flutter_complex zg = flt_add(b->z0, flt_scale(flt_sub(b->z1, b->z0), t));
-    int it, st = flt_pk_mode(b->m, b->r, u, -1, flt_scale(zg, 1.0 / u), 0, 0, 0, &b->p, &it, 0);
+    flt_pkres x;
+    int st = flt_pk_mode(b->m, b->r, b->r->tol, u, -1, flt_scale(zg, 1.0 / u), 0, 0, 0, &x);
     if (st != FLUTTER_OK) return st;
+    b->p = x.p;
     *fx = u * b->p.re;
     return FLUTTER_OK;
 }
@@ -3600,22 +3617,25 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
 {
     flutter_complex zc[FLTI_NMAX], zt[FLTI_NMAX], zp[FLTI_NMAX], pred[FLTI_NMAX], g[FLTI_NMAX], p, sT;
     flutter_complex dzc[FLTI_NMAX], dzt[FLTI_NMAX], dzp[FLTI_NMAX];
-    flt_opts loose = *r;
+    flt_pkres x0;
+    double loose = r->tol < 1e-6 ? 1e-6 : r->tol;
     double uc = r->v_min * m->uref, up = 0.0, marks[FLTI_PK_MARKS];
     int n = m->n, i, st, it[FLTI_NMAX], jc = 0, jp = -1, step = FLTI_COARSE, shared, nmarks = 0, im = 0;
     int use = FLTI_PKT_MARKS, iT = -1;
     flt_cross xT;
     *lost = FLTI_HUGE;
     if (!m->vec) vc = vt = 0;
-    if (loose.tol < 1e-6) loose.tol = 1e-6;
     for (i = 0; i < n; ++i) {
         /* to 1e-6 as a sweep point, to the tolerance where the decay is near zero */
         flutter_complex v[FLTI_NMAX];
-        st = flt_pk_mode(m, &loose, uc, i, flt_c(0.0, m->wn[i] / uc), 0, 0, vc ? v : 0, &p, &it[i], &dzc[i]);
-        if (st == FLUTTER_OK && loose.tol > r->tol && FLUTTER_FABS(p.re) <= 1e-5 * flt_abs(p))
-            st = flt_pk_mode(m, r, uc, i, p, 0, 0, vc ? v : 0, &p, &it[i], &dzc[i]);
+        st = flt_pk_mode(m, r, loose, uc, i, flt_c(0.0, m->wn[i] / uc), 0, 0, vc ? v : 0, &x0);
+        if (st == FLUTTER_OK && !x0.exact && x0.p.re * x0.p.re <= 1e-10 * flt_abs2(x0.p))
+            st = flt_pk_mode(m, r, r->tol, uc, i, x0.p, 0, 0, vc ? v : 0, &x0);
         if (st != FLUTTER_OK) return st;
         if (vc) flt_fvec_put(n, v, &vc[i * n]);
+        p = x0.p;
+        it[i] = x0.iterations;
+        dzc[i] = x0.dsdu;
         zc[i] = flt_scale(p, uc);
         if (zc[i].re > 0.0) w->unstable_start = 1;
     }
@@ -5221,8 +5241,8 @@ static int flt_sec_pkroots(const void *model, double V, double k, flutter_comple
 {
     const flt_sec *s = (const flt_sec *)model;
     const flt_opts *r = s->r;
-    flutter_complex B[4], dB[4], d1, d2, A1, A0, P[2];
-    double iv2 = 1.0 / (V * V), mx = s->mu * s->x;
+    flutter_complex B[4], dB[4], d1, d2, A1, A0, P[2], d, q;
+    double iv2 = 1.0 / (V * V), mx = s->mu * s->x, ms = s->mu * s->s2 * iv2, mr = s->mu * s->r2 * iv2;
     double A2 = s->mu * s->mu * (s->r2 - s->x * s->x);
     int i;
     if (!r->aero && k >= FLTI_K_FLOOR && flt_finite(k)) {
@@ -5233,33 +5253,42 @@ static int flt_sec_pkroots(const void *model, double V, double k, flutter_comple
         if (st != FLUTTER_OK) return st;
         dz = 0;
     }
-    d1 = flt_sub(flt_c(s->mu * s->s2 * iv2, r->g * s->mu * s->s2 * iv2), B[0]);
-    d2 = flt_sub(flt_c(s->mu * s->r2 * iv2, r->g * s->mu * s->r2 * iv2), B[3]);
+    d1 = flt_c(ms - B[0].re, r->g * ms - B[0].im);
+    d2 = flt_c(mr - B[3].re, r->g * mr - B[3].im);
     A1 = flt_add(flt_add(flt_scale(d2, s->mu), flt_scale(d1, s->mu * s->r2)),
                  flt_scale(flt_add(B[1], B[2]), mx));
     A0 = flt_sub(flt_mul(d1, d2), flt_mul(B[1], B[2]));
-    flt_quadratic(flt_c(A2, 0.0), A1, A0, P);
+    /* the quadratic's roots as flt_quadratic takes them (no cancellation),
+       with d = sqrt(A1^2 - 4 A2 A0) kept: 2 A2 P + A1 = -d, +d at the two */
+    d = flt_sqrt(flt_sub(flt_mul(A1, A1), flt_scale(A0, 4.0 * A2)));
+    if (A1.re * d.re + A1.im * d.im < 0.0) d = flt_scale(d, -1.0);
+    q = flt_scale(flt_add(A1, d), -0.5);
+    P[0] = flt_scale(q, 1.0 / A2);
+    P[1] = (q.re == 0.0 && q.im == 0.0) ? flt_c(0.0, 0.0) : flt_div(A0, q);
     for (i = 0; i < 2; ++i) {
         z[i] = flt_sqrt(P[i]);
         if (z[i].im < 0.0) z[i] = flt_scale(z[i], -1.0);
         if (!flt_cfinite(z[i])) return FLUTTER_ENOCONV;
     }
     if (dz) {
+        /* p' = -(A1' P + A0') / ((2 A2 P + A1) 2 p): with w = 1 / (z0 z1 d),
+           the factor is z1 w / 2 at the first root and -z0 w / 2 at the second */
         double dw = -2.0 * iv2 / V;   /* d(1/V^2)/dV */
         flutter_complex d1v = flt_c(s->mu * s->s2 * dw, r->g * s->mu * s->s2 * dw);
         flutter_complex d2v = flt_c(s->mu * s->r2 * dw, r->g * s->mu * s->r2 * dw);
-        flutter_complex dA1 = flt_sub(flt_scale(flt_add(dB[1], dB[2]), mx),
-                                      flt_add(flt_scale(dB[3], s->mu), flt_scale(dB[0], s->mu * s->r2)));
-        flutter_complex dA0 = flt_add(flt_add(flt_mul(dB[0], d2), flt_mul(d1, dB[3])),
-                                      flt_add(flt_mul(dB[1], B[2]), flt_mul(B[1], dB[2])));
-        flutter_complex vA1 = flt_add(flt_scale(d2v, s->mu), flt_scale(d1v, s->mu * s->r2));
-        flutter_complex vA0 = flt_add(flt_mul(d1v, d2), flt_mul(d1, d2v));
-        dA0 = flt_scale(dA0, -1.0);
+        flutter_complex dA1, dA0, vA1, vA0, wv, f[2];
+        dA1 = flt_sub(flt_scale(flt_add(dB[1], dB[2]), mx),
+                      flt_add(flt_scale(dB[3], s->mu), flt_scale(dB[0], s->mu * s->r2)));
+        dA0 = flt_scale(flt_add(flt_add(flt_mul(dB[1], B[2]), flt_mul(B[1], dB[2])),
+                                flt_add(flt_mul(dB[0], d2), flt_mul(d1, dB[3]))), -1.0);
+        vA1 = flt_add(flt_scale(d2v, s->mu), flt_scale(d1v, s->mu * s->r2));
+        vA0 = flt_add(flt_mul(d1v, d2), flt_mul(d1, d2v));
+        wv = flt_div(flt_c(0.5, 0.0), flt_mul(flt_mul(z[0], z[1]), d));
+        f[0] = flt_mul(z[1], wv);
+        f[1] = flt_scale(flt_mul(z[0], wv), -1.0);
         for (i = 0; i < 2; ++i) {
-            /* -1 / ((2 A2 P + A1) 2 p), shared by both partials */
-            flutter_complex f = flt_div(flt_c(-0.5, 0.0), flt_mul(flt_add(flt_scale(P[i], 2.0 * A2), A1), z[i]));
-            dz[2 * i] = flt_mul(flt_add(flt_mul(dA1, P[i]), dA0), f);
-            dz[2 * i + 1] = flt_mul(flt_add(flt_mul(vA1, P[i]), vA0), f);
+            dz[2 * i] = flt_mul(flt_add(flt_mul(dA1, P[i]), dA0), f[i]);
+            dz[2 * i + 1] = flt_mul(flt_add(flt_mul(vA1, P[i]), vA0), f[i]);
             if (!flt_cfinite(dz[2 * i]) || !flt_cfinite(dz[2 * i + 1]))
                 dz[2 * i] = dz[2 * i + 1] = flt_c(flt_nan(), 0.0);   /* unusable: flt_pk_at drops them */
         }
