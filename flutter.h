@@ -3315,12 +3315,13 @@ static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const
    it or, with two points only, the decay rises to within its own change
    of zero. (zp NULL at the start.) */
 static int flt_pk_doubtful(int n, const flutter_complex *zp, double up, const flutter_complex *zc, double uc,
-                           const flutter_complex *zt, double ut, const flutter_complex *pred, int shared)
+                           const flutter_complex *zt, double ut, const flutter_complex *pred, int shared,
+                           double *worst)
 {
-    int i, q;
-    if (shared) return 1;
+    int i, q, doubt = shared;
+    *worst = 0.0;
     for (i = 0; i < n; ++i) {
-        double sep = FLTI_HUGE, dc = zc[i].re, dt = zt[i].re;
+        double sep = FLTI_HUGE, dc = zc[i].re, dt = zt[i].re, miss;
         for (q = 0; q < n; ++q) {
             double d;
             if (q == i) continue;
@@ -3329,16 +3330,40 @@ static int flt_pk_doubtful(int n, const flutter_complex *zp, double up, const fl
             d = flt_abs2(flt_sub(zt[i], zt[q]));
             if (d < sep) sep = d;
         }
-        if (flt_abs2(flt_sub(zt[i], pred[i])) > 0.09 * sep) return 1;
+        miss = flt_abs2(flt_sub(zt[i], pred[i]));
+        if (miss > *worst * sep) *worst = sep > 0.0 ? miss / sep : FLTI_HUGE;
+        if (miss > 0.09 * sep) doubt = 1;
         if ((dc < 0.0) != (dt < 0.0)) continue;         /* bracketed */
         if (!zp) {
-            if (dt > dc && FLUTTER_FABS(dt) < dt - dc) return 1;
+            if (dt > dc && FLUTTER_FABS(dt) < dt - dc) doubt = 1;
         } else {
             double fv, curv;
-            if (flt_parabola_vertex(up, zp[i].re, uc, dc, ut, dt, &fv, &curv) && (fv < 0.0) != (dc < 0.0)) return 1;
+            if (flt_parabola_vertex(up, zp[i].re, uc, dc, ut, dt, &fv, &curv) && (fv < 0.0) != (dc < 0.0)) doubt = 1;
         }
     }
-    return 0;
+    return doubt;
+}
+
+/* The next speed step, in grid steps, from a step of span grid steps
+   whose prediction (of order 4, the Hermite, or 2, the tangent; 0 the
+   line) missed by sqrt(worst) of the separation: sized for a miss of 0.15
+   (half the doubt's bound), the miss growing as the span^order; a step
+   grown at most twofold up to 2 FLTI_COARSE, one shrunk (doubtful) to
+   between 0.2 and 0.7 of the span. The line's steps halve and double. */
+static int flt_pk_next_step(int order, double worst, double span, int step, int doubtful)
+{
+    double f;
+    int next;
+    if (order == 0 || (doubtful && !(worst > 0.09))) {
+        if (doubtful) return step / 2 > 1 ? step / 2 : 1;
+        return 2 * step < FLTI_COARSE ? 2 * step : FLTI_COARSE;
+    }
+    f = worst > 0.0 ? FLUTTER_SQRT(FLUTTER_SQRT(0.0225 / worst)) : 4.0;   /* (0.15 / miss)^2 */
+    if (order == 4) f = FLUTTER_SQRT(f);
+    if (doubtful) f = f < 0.2 ? 0.2 : f > 0.7 ? 0.7 : f;
+    else f = f < 0.5 ? 0.5 : f > 2.0 ? 2.0 : f;
+    next = (int)(span * f);
+    return next < 1 ? 1 : next > 2 * FLTI_COARSE ? 2 * FLTI_COARSE : next;
 }
 
 /* Modal assurance criterion |u^H v|^2 / (|u|^2 |v|^2) of two kept shapes. */
@@ -3523,7 +3548,8 @@ FLTI_NOINLINE static int flt_pk_marks(const flt_pkmodel *m, const flt_opts *r, d
     flutter_complex ws[FLTI_KSLOTS * 4];
     flutter_point pts[2 * FLTI_PK_MARKS];
     flt_sink w;
-    double wide = (r->v_max - r->v_min) / (double)r->v_points * (double)FLTI_COARSE * m->uref;
+    double wide = (r->v_max - r->v_min) / (double)r->v_points * (double)(m->deriv ? 2 * FLTI_COARSE : FLTI_COARSE)
+                  * m->uref;
     int st, i, q;
     *nmarks = 0;
     if (!m->km || !m->km->deriv || m->km->n > 2) return FLUTTER_OK;
@@ -3580,13 +3606,15 @@ FLTI_NOINLINE static int flt_pk_target(const flt_pkmodel *m, const flt_opts *r, 
    where only it has, else the line through the two (zc alone at the
    start, have_p 0). Near flutter the modes curve: the Hermite's miss is
    about half the line's, so about half as many steps are halved. */
-static void flt_pk_predict(int n, int have_p, double up, const flutter_complex *zp, const flutter_complex *dzp,
-                           double uc, const flutter_complex *zc, const flutter_complex *dzc, double ut,
-                           flutter_complex *pred)
+static int flt_pk_predict(int n, int have_p, double up, const flutter_complex *zp, const flutter_complex *dzp,
+                          double uc, const flutter_complex *zc, const flutter_complex *dzc, double ut,
+                          flutter_complex *pred)
 {
-    int i;
+    int i, herm = 1, tangent = 1;
     for (i = 0; i < n; ++i) {
         int sc = flt_cfinite(dzc[i]), sp = have_p && flt_cfinite(dzp[i]);
+        herm = herm && sc && sp;
+        tangent = tangent && sc;
         if (sc && sp) {
             double h = uc - up, t = (ut - up) / h, t2 = t * t, t3 = t2 * t;
             pred[i] = flt_add(flt_add(flt_scale(zp[i], 2.0 * t3 - 3.0 * t2 + 1.0),
@@ -3598,6 +3626,7 @@ static void flt_pk_predict(int n, int have_p, double up, const flutter_complex *
             pred[i] = have_p ? flt_add(zc[i], flt_scale(flt_sub(zc[i], zp[i]), (ut - uc) / (uc - up))) : zc[i];
         }
     }
+    return herm ? 4 : tangent ? 2 : 0;   /* the order of the prediction */
 }
 
 /* The speed sweep of every p-k method: the v_points grid walked
@@ -3621,7 +3650,8 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
     double loose = r->tol < 1e-6 ? 1e-6 : r->tol;
     double uc = r->v_min * m->uref, up = 0.0, marks[FLTI_PK_MARKS];
     int n = m->n, i, st, it[FLTI_NMAX], jc = 0, jp = -1, step = FLTI_COARSE, shared, nmarks = 0, im = 0;
-    int use = FLTI_PKT_MARKS, iT = -1;
+    int use = FLTI_PKT_MARKS, iT = -1, order = 0;
+    double worst = 0.0, dv = (r->v_max - r->v_min) / (double)r->v_points * m->uref;
     flt_cross xT;
     *lost = FLTI_HUGE;
     if (!m->vec) vc = vt = 0;
@@ -3655,7 +3685,7 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
             int q;
             ut = xT.speed;
             at_t = 1;
-            flt_pk_predict(n, jp >= 0, up, zp, dzp, uc, zc, dzc, ut, pred);
+            order = flt_pk_predict(n, jp >= 0, up, zp, dzp, uc, zc, dzc, ut, pred);
             iT = 0;
             for (i = 1; i < n; ++i)
                 if (flt_abs2(flt_sub(pred[i], sT)) < flt_abs2(flt_sub(pred[iT], sT))) iT = i;
@@ -3668,7 +3698,7 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
                 }
             miss = flt_abs2(flt_sub(sT, pred[iT]));
             if (jt - jc > 1 && miss > 0.09 * sep) {
-                step = (jt - jc) / 2;
+                step = flt_pk_next_step(order, miss / sep, (ut - uc) / dv, jt - jc, 1);
                 continue;
             }
         }
@@ -3692,14 +3722,14 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
             }
             if (w->have_best) return FLUTTER_OK;
         }
-        flt_pk_predict(n, jp >= 0, up, zp, dzp, uc, zc, dzc, ut, pred);
+        order = flt_pk_predict(n, jp >= 0, up, zp, dzp, uc, zc, dzc, ut, pred);
         /* start from the extrapolated root: two or three iterations fewer */
         for (i = 0; i < n; ++i) g[i] = pred[i].im < 0.0 ? zc[i] : pred[i];
         if (at_t) g[iT] = sT;
         if ((st = flt_pk_trial(m, r, ut, g, 1, vc, vt, zt, dzt, it, &shared)) != FLUTTER_OK) return st;
         if (vc && !shared) flt_pk_mac(n, vc, zt, dzt, vt);
-        if (jt - jc > 1 && flt_pk_doubtful(n, jp >= 0 ? zp : 0, up, zc, uc, zt, ut, pred, shared)) {
-            step = (jt - jc) / 2;
+        if (flt_pk_doubtful(n, jp >= 0 ? zp : 0, up, zc, uc, zt, ut, pred, shared, &worst) && jt - jc > 1) {
+            step = flt_pk_next_step(order, worst, (ut - uc) / dv, jt - jc, 1);
             continue;
         }
         if (at_t) {
@@ -3785,7 +3815,8 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
         uc = ut;
         jp = jc;
         jc = jt;
-        step = 2 * step < FLTI_COARSE ? 2 * step : FLTI_COARSE;
+        /* the next prediction is the Hermite's wherever this one had slopes */
+        step = flt_pk_next_step(order ? 4 : 0, worst, (double)(jc - jp), order ? jc - jp : step, 0);
     }
     return FLUTTER_OK;
 }
