@@ -3131,6 +3131,8 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double tol, doub
                early (not while avoiding other modes' roots, which are
                told apart only where they were evaluated) */
             double dk = knext - k, ad = FLUTTER_FABS(dk);
+            if (navoid == 0 && ad <= tol * knext)   /* Newton's step is within tolerance: its error is its square */
+                return flt_pk_done(&c, res, flt_add(cur, flt_scale(c.dp, dk)), it, knext, ad <= r->tol * knext);
             if (navoid == 0 && dprev != 0.0 && ad < FLUTTER_FABS(dprev) && ad * ad * ad <= tol * knext * dprev * dprev)
                 return flt_pk_done(&c, res, flt_add(cur, flt_scale(c.dp, dk)), it, knext,
                                    ad * ad * ad <= r->tol * knext * dprev * dprev);
@@ -3224,9 +3226,10 @@ static int flt_pk_at_speed(const flt_pkmodel *m, const flt_opts *r, double u, fl
 /* Every mode at speed u from its guess g[i] (as s = u p) and, with shapes,
    its shape vc[i] at the last speed (into vt[i]): the mode that came from
    farther gives a shared root up and takes the nearest other. z[i] = u p on
-   return; *shared if two modes still hold one root. loosely: to 1e-6 in k
-   but where a decay is near zero or two modes near one root (a sweep
-   point), else to the tolerance (a table row). */
+   return; *shared if two modes still hold one root. Each mode to loose in
+   k (the tolerance for a table row, 1e-6 for a sweep point) but to the
+   tolerance where its decay is within 10 loose of zero (relative to |p|) or
+   two modes are within 10 loose (at least 1e-4) of one root. */
 static void flt_fvec_get(int n, const flt_fvec *f, flutter_complex *v)
 {
     int i;
@@ -3242,20 +3245,21 @@ static void flt_fvec_put(int n, const flutter_complex *v, flt_fvec *f)
     }
 }
 
-static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const flutter_complex *g, int loosely,
+static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const flutter_complex *g, double loose,
                         const flt_fvec *vc, flt_fvec *vt, flutter_complex *z, flutter_complex *dz, int *it,
                         int *shared)
 {
     flutter_complex others[FLTI_NMAX], v[FLTI_NMAX], *pv = vc ? v : 0, dzs[FLTI_NMAX];
     flt_pkres x;
-    double loose = loosely && r->tol < 1e-6 ? 1e-6 : r->tol;
+    double zero = loose > 1e-6 ? 100.0 * loose * loose : 1e-10, near = loose > 1e-5 ? 10.0 * loose : 1e-4;
     int n = m->n, i, q, st, pass, exact[FLTI_NMAX];
+    if (loose < r->tol) loose = r->tol;
     *shared = 0;
     for (i = 0; i < n; ++i) {
         if (vc) flt_fvec_get(n, &vc[i * n], v);
         st = flt_pk_mode(m, r, loose, u, -1, flt_scale(g[i], 1.0 / u), 0, 0, pv, &x);
         if (st != FLUTTER_OK) return st;
-        if (!x.exact && x.p.re * x.p.re <= 1e-10 * flt_abs2(x.p)) {
+        if (!x.exact && x.p.re * x.p.re <= zero * flt_abs2(x.p)) {
             /* a decay near zero: its sign to the tolerance */
             if ((st = flt_pk_mode(m, r, r->tol, u, -1, x.p, 0, 0, pv, &x)) != FLUTTER_OK) return st;
         }
@@ -3269,7 +3273,7 @@ static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const
         int close = 0;
         if (exact[i]) continue;
         for (q = 0; q < n && !close; ++q)
-            close = q != i && flt_abs(flt_sub(z[i], z[q])) <= 1e-4 * (flt_abs(z[i]) + flt_abs(z[q]));
+            close = q != i && flt_abs(flt_sub(z[i], z[q])) <= near * (flt_abs(z[i]) + flt_abs(z[q]));
         if (!close) continue;
         if (vc) flt_fvec_get(n, &vt[i * n], v);
         st = flt_pk_mode(m, r, r->tol, u, -1, flt_scale(z[i], 1.0 / u), 0, 0, pv, &x);
@@ -3708,7 +3712,7 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
             double L = marks[im++];
             flt_pk_predict(n, jp >= 0, up, zp, dzp, uc, zc, dzc, L, pred);
             for (i = 0; i < n; ++i) g[i] = pred[i].im < 0.0 ? zc[i] : pred[i];
-            if ((st = flt_pk_trial(m, r, L, g, 1, 0, 0, zt, 0, it, &shared)) != FLUTTER_OK) return st;
+            if ((st = flt_pk_trial(m, r, L, g, loose, 0, 0, zt, 0, it, &shared)) != FLUTTER_OK) return st;
             for (i = 0; i < n && !shared; ++i) {
                 flt_cross xm[2];
                 int found;
@@ -3726,7 +3730,7 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
         /* start from the extrapolated root: two or three iterations fewer */
         for (i = 0; i < n; ++i) g[i] = pred[i].im < 0.0 ? zc[i] : pred[i];
         if (at_t) g[iT] = sT;
-        if ((st = flt_pk_trial(m, r, ut, g, 1, vc, vt, zt, dzt, it, &shared)) != FLUTTER_OK) return st;
+        if ((st = flt_pk_trial(m, r, ut, g, loose, vc, vt, zt, dzt, it, &shared)) != FLUTTER_OK) return st;
         if (vc && !shared) flt_pk_mac(n, vc, zt, dzt, vt);
         if (flt_pk_doubtful(n, jp >= 0 ? zp : 0, up, zc, uc, zt, ut, pred, shared, &worst) && jt - jc > 1) {
             step = flt_pk_next_step(order, worst, (ut - uc) / dv, jt - jc, 1);
@@ -3840,7 +3844,7 @@ static int flt_pk_follow(const flt_pkmodel *m, const flt_opts *r, double u0, con
         double ut = FLUTTER_FABS(u1 - uc) <= FLUTTER_FABS(h) * (1.0 + 1e-12) ? u1 : uc + h;
         int doubt;
         if (++trials > 2 * (1 << FLTI_FOLLOW_DEPTH) + 8) return FLUTTER_ENOCONV;
-        if ((st = flt_pk_trial(m, r, ut, zc, 0, 0, 0, z1, 0, it, &shared)) != FLUTTER_OK) return st;
+        if ((st = flt_pk_trial(m, r, ut, zc, r->tol, 0, 0, z1, 0, it, &shared)) != FLUTTER_OK) return st;
         doubt = shared;
         for (i = 0; i < n && !doubt; ++i) {
             double sep = FLTI_HUGE;
@@ -5237,89 +5241,110 @@ static int flt_aero_k2(const flt_opts *r, double a, double k, flutter_complex B[
     return FLUTTER_OK;
 }
 
-/* B(k) = k^2 A(k) of Theodorsen's aerodynamics from C (over beta) and, with
-   dB, dB/dk from C' = dC/dk: every entry is affine in C, q = C k and k.
-   (The floor and a user's callback go through flt_aero_k2, without dB.) */
-static void flt_sec_bk(const flt_sec *s, const flt_opts *r, double k, flutter_complex B[4], flutter_complex *dB)
-{
-    flutter_complex C0 = flt_theodorsen_model(r, k), C = flt_scale(C0, r->inv_beta);
-    double a = s->a, k2 = k * k, hm = 0.5 - s->a, hp = 0.5 + s->a, qq = 0.25 - s->a * s->a;
-    double iq_re = -C.im * k, iq_im = C.re * k;   /* i C k */
-    B[0] = flt_c(k2 - 2.0 * iq_re, -2.0 * iq_im);
-    B[1] = flt_c(-a * k2 - 2.0 * C.re - 2.0 * hm * iq_re, -k - 2.0 * C.im - 2.0 * hm * iq_im);
-    B[2] = flt_c(-a * k2 + 2.0 * hp * iq_re, 2.0 * hp * iq_im);
-    B[3] = flt_c((0.125 + a * a) * k2 + 2.0 * hp * C.re + 2.0 * qq * iq_re,
-                 -hm * k + 2.0 * hp * C.im + 2.0 * qq * iq_im);
-    if (dB) {
-        flutter_complex Cp = flt_scale(flt_theodorsen_dk(r, k, C0), r->inv_beta);
-        double id_re = -(C.im + k * Cp.im), id_im = C.re + k * Cp.re;   /* i (C k)' */
-        dB[0] = flt_c(2.0 * k - 2.0 * id_re, -2.0 * id_im);
-        dB[1] = flt_c(-2.0 * a * k - 2.0 * Cp.re - 2.0 * hm * id_re, -1.0 - 2.0 * Cp.im - 2.0 * hm * id_im);
-        dB[2] = flt_c(-2.0 * a * k + 2.0 * hp * id_re, 2.0 * hp * id_im);
-        dB[3] = flt_c(2.0 * (0.125 + a * a) * k + 2.0 * hp * Cp.re + 2.0 * qq * id_re,
-                      -hm + 2.0 * hp * Cp.im + 2.0 * qq * id_im);
-    }
-}
-
 /* The section's p-k model: both roots p (Im p >= 0) of
-   det[p^2 M + (1 + i g) K / V^2 - B(k)] = 0, a quadratic in P = p^2,
-   A2 P^2 + A1 P + A0 = 0. Structural damping o->g as (1 + i g) K, so that
-   at p = ik this is the K-method's determinant with available damping g.
-   With dz (Theodorsen's aerodynamics above the floor) dz[2 i] = dp/dk at
-   fixed V and dz[2 i + 1] = dp/dV at fixed k: for either, P' = -(A1' P +
-   A0') / (2 A2 P + A1) and p' = P' / (2 p); K / V^2 is all that depends on V. */
+   det[p^2 M + (1 + i g) K / V^2 - B(k)] = 0, B = k^2 A(k) (finite as
+   k -> 0), a quadratic in P = p^2: A2 P^2 + A1 P + A0 = 0 with
+     d1 = mu sigma^2 (1 + i g) / V^2 - B_hh,   d2 = mu r2 (1 + i g) / V^2 - B_aa,
+     A2 = mu^2 (r2 - x^2),   A1 = mu d2 + mu r2 d1 + mu x (B_ha + B_ah),
+     A0 = d1 d2 - B_ha B_ah.
+   Structural damping o->g as (1 + i g) K, so that at p = ik this is the
+   K-method's determinant with available damping g. With Theodorsen's
+   aerodynamics every entry of B is affine in C, q = C k and k:
+     B_hh = k^2 - 2 i q,            B_ha = -a k^2 - i k - 2 C - 2 (1/2 - a) i q,
+     B_ah = -a k^2 + 2 (1/2 + a) i q,
+     B_aa = (1/8 + a^2) k^2 - (1/2 - a) i k + 2 (1/2 + a) C + 2 (1/4 - a^2) i q,
+   and with dz (above the floor) dz[2 i] = dp/dk at fixed V from C' =
+   dC/dk, dz[2 i + 1] = dp/dV at fixed k (only K / V^2 depends on V): for
+   either, p' = -(A1' P + A0') / ((2 A2 P + A1) 2 p), where 2 A2 P + A1 is
+   -d and +d at the two roots, d = sqrt(A1^2 - 4 A2 A0). Written out in
+   real arithmetic: this is the inner loop of every section p-k solve. */
 static int flt_sec_pkroots(const void *model, double V, double k, flutter_complex *z, flutter_complex *dz)
 {
     const flt_sec *s = (const flt_sec *)model;
     const flt_opts *r = s->r;
-    flutter_complex B[4], dB[4], d1, d2, A1, A0, P[2], d, q;
-    double iv2 = 1.0 / (V * V), mx = s->mu * s->x, ms = s->mu * s->s2 * iv2, mr = s->mu * s->r2 * iv2;
-    double A2 = s->mu * s->mu * (s->r2 - s->x * s->x);
+    double mu = s->mu, g = r->g, mur2 = mu * s->r2, mx = mu * s->x, A2 = mu * mu * (s->r2 - s->x * s->x);
+    double iv2 = 1.0 / (V * V), ms = mu * s->s2 * iv2, mr = mur2 * iv2;
+    double a = s->a, hm = 0.5 - a, hp = 0.5 + a, qq = 0.25 - a * a, e0 = 0.125 + a * a;
+    double Cr = 0.0, Ci = 0.0, b0r, b0i, b1r, b1i, b2r, b2i, b3r, b3i, d1r, d1i, d2r, d2i;
+    double A1r, A1i, A0r, A0i, qr, qi;
+    flutter_complex d, P[2];
     int i;
     if (!r->aero && k >= FLTI_K_FLOOR && flt_finite(k)) {
+        flutter_complex C0;
+        double k2 = k * k, ckr, cki;
         FLUTTER_AERO_HOOK(k);
-        flt_sec_bk(s, r, k, B, dz ? dB : 0);
+        C0 = flt_theodorsen_model(r, k);
+        Cr = C0.re * r->inv_beta;
+        Ci = C0.im * r->inv_beta;
+        ckr = Cr * k;
+        cki = Ci * k;   /* i q = (-cki, ckr) */
+        b0r = k2 + 2.0 * cki;
+        b0i = -2.0 * ckr;
+        b1r = -a * k2 - 2.0 * Cr + 2.0 * hm * cki;
+        b1i = -k - 2.0 * Ci - 2.0 * hm * ckr;
+        b2r = -a * k2 - 2.0 * hp * cki;
+        b2i = 2.0 * hp * ckr;
+        b3r = e0 * k2 + 2.0 * hp * Cr - 2.0 * qq * cki;
+        b3i = -hm * k + 2.0 * hp * Ci + 2.0 * qq * ckr;
+        if (dz) {
+            /* the derivative needs C0 itself: keep it for below */
+            Cr = C0.re;
+            Ci = C0.im;
+        }
     } else {
+        flutter_complex B[4];
         int st = flt_aero_k2(r, s->a, k, B);
         if (st != FLUTTER_OK) return st;
+        b0r = B[0].re; b0i = B[0].im; b1r = B[1].re; b1i = B[1].im;
+        b2r = B[2].re; b2i = B[2].im; b3r = B[3].re; b3i = B[3].im;
         dz = 0;
     }
-    d1 = flt_c(ms - B[0].re, r->g * ms - B[0].im);
-    d2 = flt_c(mr - B[3].re, r->g * mr - B[3].im);
-    A1 = flt_add(flt_add(flt_scale(d2, s->mu), flt_scale(d1, s->mu * s->r2)),
-                 flt_scale(flt_add(B[1], B[2]), mx));
-    A0 = flt_sub(flt_mul(d1, d2), flt_mul(B[1], B[2]));
-    /* the quadratic's roots as flt_quadratic takes them (no cancellation),
-       with d = sqrt(A1^2 - 4 A2 A0) kept: 2 A2 P + A1 = -d, +d at the two */
-    d = flt_sqrt(flt_sub(flt_mul(A1, A1), flt_scale(A0, 4.0 * A2)));
-    if (A1.re * d.re + A1.im * d.im < 0.0) d = flt_scale(d, -1.0);
-    q = flt_scale(flt_add(A1, d), -0.5);
-    P[0] = flt_scale(q, 1.0 / A2);
-    P[1] = (q.re == 0.0 && q.im == 0.0) ? flt_c(0.0, 0.0) : flt_div(A0, q);
+    d1r = ms - b0r;
+    d1i = g * ms - b0i;
+    d2r = mr - b3r;
+    d2i = g * mr - b3i;
+    A1r = mu * d2r + mur2 * d1r + mx * (b1r + b2r);
+    A1i = mu * d2i + mur2 * d1i + mx * (b1i + b2i);
+    A0r = d1r * d2r - d1i * d2i - (b1r * b2r - b1i * b2i);
+    A0i = d1r * d2i + d1i * d2r - (b1r * b2i + b1i * b2r);
+    /* the roots as flt_quadratic takes them (no cancellation) */
+    d = flt_sqrt(flt_c(A1r * A1r - A1i * A1i - 4.0 * A2 * A0r, 2.0 * A1r * A1i - 4.0 * A2 * A0i));
+    if (A1r * d.re + A1i * d.im < 0.0) d = flt_c(-d.re, -d.im);
+    qr = -0.5 * (A1r + d.re);
+    qi = -0.5 * (A1i + d.im);
+    P[0] = flt_c(qr / A2, qi / A2);
+    P[1] = (qr == 0.0 && qi == 0.0) ? flt_c(0.0, 0.0) : flt_div(flt_c(A0r, A0i), flt_c(qr, qi));
     for (i = 0; i < 2; ++i) {
         z[i] = flt_sqrt(P[i]);
-        if (z[i].im < 0.0) z[i] = flt_scale(z[i], -1.0);
+        if (z[i].im < 0.0) z[i] = flt_c(-z[i].re, -z[i].im);
         if (!flt_cfinite(z[i])) return FLUTTER_ENOCONV;
     }
     if (dz) {
-        /* p' = -(A1' P + A0') / ((2 A2 P + A1) 2 p): with w = 1 / (z0 z1 d),
-           the factor is z1 w / 2 at the first root and -z0 w / 2 at the second */
-        double dw = -2.0 * iv2 / V;   /* d(1/V^2)/dV */
-        flutter_complex d1v = flt_c(s->mu * s->s2 * dw, r->g * s->mu * s->s2 * dw);
-        flutter_complex d2v = flt_c(s->mu * s->r2 * dw, r->g * s->mu * s->r2 * dw);
-        flutter_complex dA1, dA0, vA1, vA0, wv, f[2];
-        dA1 = flt_sub(flt_scale(flt_add(dB[1], dB[2]), mx),
-                      flt_add(flt_scale(dB[3], s->mu), flt_scale(dB[0], s->mu * s->r2)));
-        dA0 = flt_scale(flt_add(flt_add(flt_mul(dB[1], B[2]), flt_mul(B[1], dB[2])),
-                                flt_add(flt_mul(dB[0], d2), flt_mul(d1, dB[3]))), -1.0);
-        vA1 = flt_add(flt_scale(d2v, s->mu), flt_scale(d1v, s->mu * s->r2));
-        vA0 = flt_add(flt_mul(d1v, d2), flt_mul(d1, d2v));
-        wv = flt_div(flt_c(0.5, 0.0), flt_mul(flt_mul(z[0], z[1]), d));
-        f[0] = flt_mul(z[1], wv);
-        f[1] = flt_scale(flt_mul(z[0], wv), -1.0);
+        flutter_complex Cp = flt_theodorsen_dk(r, k, flt_c(Cr, Ci)), wv;
+        double ib = r->inv_beta, cr = Cr * ib, ci = Ci * ib, cpr = Cp.re * ib, cpi = Cp.im * ib;
+        double qdr = cr + k * cpr, qdi = ci + k * cpi;   /* q' = C + k C'; i q' = (-qdi, qdr) */
+        double e0r = 2.0 * k + 2.0 * qdi, e0i = -2.0 * qdr;
+        double e1r = -2.0 * a * k - 2.0 * cpr + 2.0 * hm * qdi, e1i = -1.0 - 2.0 * cpi - 2.0 * hm * qdr;
+        double e2r = -2.0 * a * k - 2.0 * hp * qdi, e2i = 2.0 * hp * qdr;
+        double e3r = 2.0 * e0 * k + 2.0 * hp * cpr - 2.0 * qq * qdi, e3i = -hm + 2.0 * hp * cpi + 2.0 * qq * qdr;
+        /* A1' and A0' in k (d1' = -B_hh', d2' = -B_aa'); in V, d1 and d2
+           scale with 1/V^2: d1_V = -2 ms (1 + i g) / V, d2_V likewise */
+        double kA1r = mx * (e1r + e2r) - mu * e3r - mur2 * e0r, kA1i = mx * (e1i + e2i) - mu * e3i - mur2 * e0i;
+        double kA0r = -(e0r * d2r - e0i * d2i + d1r * e3r - d1i * e3i + e1r * b2r - e1i * b2i + b1r * e2r - b1i * e2i);
+        double kA0i = -(e0r * d2i + e0i * d2r + d1r * e3i + d1i * e3r + e1r * b2i + e1i * b2r + b1r * e2i + b1i * e2r);
+        double dv = -2.0 / V, vs = dv * (mu * mr + mur2 * ms);              /* A1_V = vs (1 + i g) */
+        double xr = dv * (ms * d2r + mr * d1r), xi = dv * (ms * d2i + mr * d1i);   /* A0_V = (1 + i g) x */
+        double vA1r = vs, vA1i = g * vs, vA0r = xr - g * xi, vA0i = xi + g * xr;
+        /* w = 1 / (2 z0 z1 d): the factor is z1 w at the first root, -z0 w at the second */
+        flutter_complex zz = flt_mul(flt_mul(z[0], z[1]), d);
+        wv = flt_div(flt_c(0.5, 0.0), zz);
         for (i = 0; i < 2; ++i) {
-            dz[2 * i] = flt_mul(flt_add(flt_mul(dA1, P[i]), dA0), f[i]);
-            dz[2 * i + 1] = flt_mul(flt_add(flt_mul(vA1, P[i]), vA0), f[i]);
+            flutter_complex f = i == 0 ? flt_mul(z[1], wv) : flt_mul(z[0], flt_c(-wv.re, -wv.im));
+            double pr = P[i].re, pi = P[i].im;
+            double ur = kA1r * pr - kA1i * pi + kA0r, ui = kA1r * pi + kA1i * pr + kA0i;
+            double vr = vA1r * pr - vA1i * pi + vA0r, vi = vA1r * pi + vA1i * pr + vA0i;
+            dz[2 * i] = flt_c(ur * f.re - ui * f.im, ur * f.im + ui * f.re);
+            dz[2 * i + 1] = flt_c(vr * f.re - vi * f.im, vr * f.im + vi * f.re);
             if (!flt_cfinite(dz[2 * i]) || !flt_cfinite(dz[2 * i + 1]))
                 dz[2 * i] = dz[2 * i + 1] = flt_c(flt_nan(), 0.0);   /* unusable: flt_pk_at drops them */
         }
