@@ -2929,7 +2929,8 @@ typedef struct flt_fvec { float re, im; } flt_fvec;
 typedef struct flt_pkmodel {
     const void *model;
     flt_pkroots_fn roots;   /* where deriv is set, dp (NULL: not wanted) gets dp/dk at fixed u
-                               (dp[2 i]) and dp/du at fixed k (dp[2 i + 1]) of each root */
+                               (dp[3 i]), dp/du at fixed k (dp[3 i + 1]) and d2p/dk2 (dp[3 i + 2])
+                               of each root (NaN where one cannot be had) */
     int deriv;
     flt_pkvec_fn vec;       /* NULL: continuity of the roots alone */
     flt_pknear_fn near;     /* the one root nearest *p and its shape from the start shape v (inverse
@@ -2979,7 +2980,7 @@ typedef struct flt_pkctx {
     double u;
     int rank, navoid, evals;
     const flutter_complex *avoid;
-    flutter_complex guess, p, dp, dpu;   /* dp/dk and dp/du of p, where have_dp */
+    flutter_complex guess, p, dp, dpu, dpp;   /* dp/dk, dp/du and d2p/dk2 of p, where have_dp */
     int have_dp;
     flutter_complex *vec;   /* the mode's shape, or NULL */
     int vec_ok;             /* vec belongs to p */
@@ -2989,7 +2990,7 @@ typedef struct flt_pkctx {
    iteration where the mode has a shape to start from, else from all n roots. */
 static int flt_pk_at(flt_pkctx *c, double k, flutter_complex cur)
 {
-    flutter_complex roots[FLTI_NMAX], droots[2 * FLTI_NMAX];
+    flutter_complex roots[FLTI_NMAX], droots[3 * FLTI_NMAX];
     double kq = k < c->m->kfloor ? c->m->kfloor : k;
     int st, i, want_dp = c->m->deriv && k >= c->m->kfloor;
     c->have_dp = 0;
@@ -3011,9 +3012,10 @@ static int flt_pk_at(flt_pkctx *c, double k, flutter_complex cur)
     i = flt_pk_pick(c->m->n, roots, c->rank, cur, c->avoid, c->navoid);
     if (i < 0) return FLUTTER_ENOCONV;
     c->p = roots[i];
-    if (want_dp && flt_cfinite(droots[2 * i]) && flt_cfinite(droots[2 * i + 1])) {
-        c->dp = droots[2 * i];
-        c->dpu = droots[2 * i + 1];
+    if (want_dp && flt_cfinite(droots[3 * i])) {
+        c->dp = droots[3 * i];
+        c->dpu = droots[3 * i + 1];
+        c->dpp = droots[3 * i + 2];
         c->have_dp = 1;
     }
     return flt_cfinite(c->p) ? FLUTTER_OK : FLUTTER_ENOCONV;
@@ -3107,10 +3109,10 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double tol, doub
 {
     flt_pkctx c;
     flutter_complex cur = p0;
-    double k = p0.im > 0.0 ? p0.im : 0.0, kprev = 0.0, hprev = 0.0, dprev = 0.0;
+    double k = p0.im > 0.0 ? p0.im : 0.0, kprev = 0.0, hprev = 0.0;
     int it, st, cap = r->max_iter / 2 > 0 ? r->max_iter / 2 : 1;
     c.m = m; c.u = u; c.rank = rank; c.avoid = avoid; c.navoid = navoid; c.evals = 0; c.guess = p0;
-    c.vec = vec; c.vec_ok = 0; c.dp = c.dpu = flt_c(0.0, 0.0); c.have_dp = 0;
+    c.vec = vec; c.vec_ok = 0; c.dp = c.dpu = c.dpp = flt_c(0.0, 0.0); c.have_dp = 0;
     for (it = 1; it <= cap; ++it) {
         double kn, fd, knext;
         int to_floor, newton;
@@ -3125,20 +3127,26 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double tol, doub
         fd = c.dp.im;
         knext = flt_pk_next_k(it, k, kn, c.have_dp ? &fd : 0, m->kfloor, &kprev, &hprev, &to_floor, &newton);
         if (newton) {
-            /* Newton's next error is about M dk^2, M = |dk| / dprev^2 from
-               the last two steps: within the tolerance, the root's
-               first-order value at knext is the answer, one evaluation
-               early (not while avoiding other modes' roots, which are
-               told apart only where they were evaluated) */
-            double dk = knext - k, ad = FLUTTER_FABS(dk);
-            if (navoid == 0 && ad <= tol * knext)   /* Newton's step is within tolerance: its error is its square */
-                return flt_pk_done(&c, res, flt_add(cur, flt_scale(c.dp, dk)), it, knext, ad <= r->tol * knext);
-            if (navoid == 0 && dprev != 0.0 && ad < FLUTTER_FABS(dprev) && ad * ad * ad <= tol * knext * dprev * dprev)
-                return flt_pk_done(&c, res, flt_add(cur, flt_scale(c.dp, dk)), it, knext,
-                                   ad * ad * ad <= r->tol * knext * dprev * dprev);
-            dprev = dk;
-        } else {
-            dprev = 0.0;
+            /* With p'' (h'' = Im p''), Halley's step dh = dk / (1 + dk h'' /
+               (2 h')), cubic. Its error is about the square of its
+               second-order term over the step, (dh - dk)^2 / dk (times 10
+               for the unknown third derivative): within the tolerance, the
+               root's second-order value at k + dh is the answer, without
+               evaluating there (not while avoiding other modes' roots,
+               which are told apart only where they were evaluated). */
+            double dk = knext - k, hh = 1.0 + 0.5 * dk * c.dpp.im / (fd - 1.0), dh = dk, est = FLTI_HUGE;
+            if (hh >= 0.5 && hh <= 2.0 && dk != 0.0) {
+                dh = dk / hh;
+                est = 10.0 * (dh - dk) * (dh - dk) / FLUTTER_FABS(dk);
+                if (k + dh > 0.0) knext = k + dh;
+                else est = FLTI_HUGE;
+            }
+            if (navoid == 0 && est <= tol * knext) {
+                dh = knext - k;
+                c.dp = flt_add(c.dp, flt_scale(c.dpp, dh));   /* the slope at knext */
+                return flt_pk_done(&c, res, flt_add(cur, flt_scale(flt_add(c.dp, flt_scale(c.dpp, -0.5 * dh)), dh)),
+                                   it, knext, est <= r->tol * knext);
+            }
         }
         k = knext;
         if (to_floor && kn <= 1e-3 * flt_abs(cur) && it < r->max_iter) {
@@ -3350,10 +3358,11 @@ static int flt_pk_doubtful(int n, const flutter_complex *zp, double up, const fl
 
 /* The next speed step, in grid steps, from a step of span grid steps
    whose prediction (of order 4, the Hermite, or 2, the tangent; 0 the
-   line) missed by sqrt(worst) of the separation: sized for a miss of 0.15
-   (half the doubt's bound), the miss growing as the span^order; a step
-   grown at most twofold up to 2 FLTI_COARSE, one shrunk (doubtful) to
-   between 0.2 and 0.7 of the span. The line's steps halve and double. */
+   line) missed by sqrt(worst) of the separation, the miss growing as the
+   span^order: a step grown for a miss of 0.1 (a third of the doubt's
+   bound), at most twofold up to 2 FLTI_COARSE; one shrunk (doubtful) for
+   0.15, to between 0.2 and 0.7 of the span. The line's steps halve and
+   double. */
 static int flt_pk_next_step(int order, double worst, double span, int step, int doubtful)
 {
     double f;
@@ -3362,7 +3371,7 @@ static int flt_pk_next_step(int order, double worst, double span, int step, int 
         if (doubtful) return step / 2 > 1 ? step / 2 : 1;
         return 2 * step < FLTI_COARSE ? 2 * step : FLTI_COARSE;
     }
-    f = worst > 0.0 ? FLUTTER_SQRT(FLUTTER_SQRT(0.0225 / worst)) : 4.0;   /* (0.15 / miss)^2 */
+    f = worst > 0.0 ? FLUTTER_SQRT(FLUTTER_SQRT((doubtful ? 0.0225 : 0.01) / worst)) : 4.0;   /* (aim / miss)^(1/2) */
     if (order == 4) f = FLUTTER_SQRT(f);
     if (doubtful) f = f < 0.2 ? 0.2 : f > 0.7 ? 0.7 : f;
     else f = f < 0.5 ? 0.5 : f > 2.0 ? 2.0 : f;
@@ -4103,6 +4112,31 @@ static flutter_complex flt_theodorsen_dk(const flt_opts *r, double k, flutter_co
         flutter_complex t = flt_add(flt_c(1.0, 0.0), flt_sub(flt_mul(R, R), flt_scale(R, 1.0 / k)));
         flutter_complex c2 = flt_mul(C, C), v = flt_mul(c2, t);
         return flt_c(-v.im, v.re);
+    }
+}
+
+/* dC/dk and d2C/dk2 (*C2). Exact: with R = H0/H1, R' = -1 - R^2 + R/k, so
+   C = 1 / (1 + i R) gives C' = -i C^2 R' and C'' = -i (2 C C' R' + C^2 R''),
+   R'' = -2 R R' + R'/k - R/k^2. The approximation N/D: C'' = (N'' D - N
+   D'') / D^2 - 2 D' C' / D. */
+static flutter_complex flt_theodorsen_d2(const flt_opts *r, double k, flutter_complex C, flutter_complex *C2)
+{
+    if (r->theodorsen == FLUTTER_THEODORSEN_APPROX) {
+        flutter_complex N = flt_c(0.01365 - 0.5 * k * k, 0.2808 * k), D = flt_c(0.01365 - k * k, 0.3455 * k);
+        flutter_complex Dp = flt_c(-2.0 * k, 0.3455), iD = flt_div(flt_c(1.0, 0.0), D);
+        flutter_complex C1 = flt_mul(flt_sub(flt_mul(flt_c(-k, 0.2808), D), flt_mul(N, Dp)), flt_mul(iD, iD));
+        *C2 = flt_sub(flt_mul(flt_add(flt_scale(D, -1.0), flt_scale(N, 2.0)), flt_mul(iD, iD)),
+                      flt_scale(flt_mul(flt_mul(Dp, C1), iD), 2.0));
+        return C1;
+    } else {
+        flutter_complex iC = flt_div(flt_c(1.0, 0.0), C), R = flt_c(iC.im, -(iC.re - 1.0));
+        flutter_complex Rp = flt_sub(flt_scale(R, 1.0 / k), flt_add(flt_c(1.0, 0.0), flt_mul(R, R)));
+        flutter_complex Rpp = flt_sub(flt_scale(flt_sub(Rp, flt_scale(R, 1.0 / k)), 1.0 / k), flt_scale(flt_mul(R, Rp), 2.0));
+        flutter_complex c2 = flt_mul(C, C), C1 = flt_mul(c2, Rp), t;
+        C1 = flt_c(C1.im, -C1.re);   /* -i C^2 R' */
+        t = flt_add(flt_scale(flt_mul(flt_mul(C, C1), Rp), 2.0), flt_mul(c2, Rpp));
+        *C2 = flt_c(t.im, -t.re);
+        return C1;
     }
 }
 
@@ -5253,11 +5287,13 @@ static int flt_aero_k2(const flt_opts *r, double a, double k, flutter_complex B[
      B_hh = k^2 - 2 i q,            B_ha = -a k^2 - i k - 2 C - 2 (1/2 - a) i q,
      B_ah = -a k^2 + 2 (1/2 + a) i q,
      B_aa = (1/8 + a^2) k^2 - (1/2 - a) i k + 2 (1/2 + a) C + 2 (1/4 - a^2) i q,
-   and with dz (above the floor) dz[2 i] = dp/dk at fixed V from C' =
-   dC/dk, dz[2 i + 1] = dp/dV at fixed k (only K / V^2 depends on V): for
-   either, p' = -(A1' P + A0') / ((2 A2 P + A1) 2 p), where 2 A2 P + A1 is
-   -d and +d at the two roots, d = sqrt(A1^2 - 4 A2 A0). Written out in
-   real arithmetic: this is the inner loop of every section p-k solve. */
+   and with dz (above the floor) dz[3 i] = dp/dk at fixed V from C' =
+   dC/dk, dz[3 i + 1] = dp/dV at fixed k (only K / V^2 depends on V), and
+   dz[3 i + 2] = d2p/dk2 from C'': with D = 2 A2 P + A1 (-d and +d at the
+   two roots, d = sqrt(A1^2 - 4 A2 A0)), P' = -(A1' P + A0') / D and
+   P'' = -(2 A2 P'^2 + 2 A1' P' + A1'' P + A0'') / D, then p' = P' / (2 p)
+   and p'' = (P'' - 2 p'^2) / (2 p). Written out in real arithmetic: this
+   is the inner loop of every section p-k solve. */
 static int flt_sec_pkroots(const void *model, double V, double k, flutter_complex *z, flutter_complex *dz)
 {
     const flt_sec *s = (const flt_sec *)model;
@@ -5320,8 +5356,9 @@ static int flt_sec_pkroots(const void *model, double V, double k, flutter_comple
         if (!flt_cfinite(z[i])) return FLUTTER_ENOCONV;
     }
     if (dz) {
-        flutter_complex Cp = flt_theodorsen_dk(r, k, flt_c(Cr, Ci)), wv;
+        flutter_complex Cpp, Cp = flt_theodorsen_d2(r, k, flt_c(Cr, Ci), &Cpp), wv, kkA1, kkA0, b1, b2, e1, e2;
         double ib = r->inv_beta, cr = Cr * ib, ci = Ci * ib, cpr = Cp.re * ib, cpi = Cp.im * ib;
+        double cppr = Cpp.re * ib, cppi = Cpp.im * ib, qer = 2.0 * cpr + k * cppr, qei = 2.0 * cpi + k * cppi;
         double qdr = cr + k * cpr, qdi = ci + k * cpi;   /* q' = C + k C'; i q' = (-qdi, qdr) */
         double e0r = 2.0 * k + 2.0 * qdi, e0i = -2.0 * qdr;
         double e1r = -2.0 * a * k - 2.0 * cpr + 2.0 * hm * qdi, e1i = -1.0 - 2.0 * cpi - 2.0 * hm * qdr;
@@ -5335,18 +5372,41 @@ static int flt_sec_pkroots(const void *model, double V, double k, flutter_comple
         double dv = -2.0 / V, vs = dv * (mu * mr + mur2 * ms);              /* A1_V = vs (1 + i g) */
         double xr = dv * (ms * d2r + mr * d1r), xi = dv * (ms * d2i + mr * d1i);   /* A0_V = (1 + i g) x */
         double vA1r = vs, vA1i = g * vs, vA0r = xr - g * xi, vA0i = xi + g * xr;
+        /* B'' from q'' = 2 C' + k C'' (i q'' = (-qei, qer)) */
+        flutter_complex f0 = flt_c(2.0 + 2.0 * qei, -2.0 * qer);
+        flutter_complex f1 = flt_c(-2.0 * a - 2.0 * cppr + 2.0 * hm * qei, -2.0 * cppi - 2.0 * hm * qer);
+        flutter_complex f2 = flt_c(-2.0 * a - 2.0 * hp * qei, 2.0 * hp * qer);
+        flutter_complex f3 = flt_c(2.0 * e0 + 2.0 * hp * cppr - 2.0 * qq * qei, 2.0 * hp * cppi + 2.0 * qq * qer);
+        flutter_complex D1 = flt_c(d1r, d1i), D2 = flt_c(d2r, d2i), E0 = flt_c(e0r, e0i), E3 = flt_c(e3r, e3i);
+        b1 = flt_c(b1r, b1i);
+        b2 = flt_c(b2r, b2i);
+        e1 = flt_c(e1r, e1i);
+        e2 = flt_c(e2r, e2i);
+        kkA1 = flt_sub(flt_scale(flt_add(f1, f2), mx), flt_add(flt_scale(f3, mu), flt_scale(f0, mur2)));
+        /* A0'' = d1'' d2 + 2 d1' d2' + d1 d2'' - (B_ha'' B_ah + 2 B_ha' B_ah' + B_ha B_ah''), d1' = -B_hh' ... */
+        kkA0 = flt_sub(flt_add(flt_scale(flt_mul(E0, E3), 2.0), flt_scale(flt_add(flt_mul(f0, D2), flt_mul(D1, f3)), -1.0)),
+                       flt_add(flt_add(flt_mul(f1, b2), flt_mul(b1, f2)), flt_scale(flt_mul(e1, e2), 2.0)));
         /* w = 1 / (2 z0 z1 d): the factor is z1 w at the first root, -z0 w at the second */
         flutter_complex zz = flt_mul(flt_mul(z[0], z[1]), d);
         wv = flt_div(flt_c(0.5, 0.0), zz);
         for (i = 0; i < 2; ++i) {
+            /* f = -1 / (2 p D); 1 / (2 p) = -D f and -1 / D = 2 p f */
             flutter_complex f = i == 0 ? flt_mul(z[1], wv) : flt_mul(z[0], flt_c(-wv.re, -wv.im));
+            flutter_complex pk, Pk, X, half = i == 0 ? flt_mul(d, f) : flt_mul(flt_c(-d.re, -d.im), f);
             double pr = P[i].re, pi = P[i].im;
             double ur = kA1r * pr - kA1i * pi + kA0r, ui = kA1r * pi + kA1i * pr + kA0i;
             double vr = vA1r * pr - vA1i * pi + vA0r, vi = vA1r * pi + vA1i * pr + vA0i;
-            dz[2 * i] = flt_c(ur * f.re - ui * f.im, ur * f.im + ui * f.re);
-            dz[2 * i + 1] = flt_c(vr * f.re - vi * f.im, vr * f.im + vi * f.re);
-            if (!flt_cfinite(dz[2 * i]) || !flt_cfinite(dz[2 * i + 1]))
-                dz[2 * i] = dz[2 * i + 1] = flt_c(flt_nan(), 0.0);   /* unusable: flt_pk_at drops them */
+            pk = flt_c(ur * f.re - ui * f.im, ur * f.im + ui * f.re);
+            Pk = flt_scale(flt_mul(z[i], pk), 2.0);
+            X = flt_add(flt_add(flt_scale(flt_mul(Pk, Pk), 2.0 * A2), flt_scale(flt_mul(flt_c(kA1r, kA1i), Pk), 2.0)),
+                        flt_add(flt_mul(kkA1, P[i]), kkA0));
+            dz[3 * i] = pk;
+            dz[3 * i + 1] = flt_c(vr * f.re - vi * f.im, vr * f.im + vi * f.re);
+            /* P'' = X (2 p f), p'' = (P'' - 2 p'^2) / (2 p) */
+            dz[3 * i + 2] = flt_mul(flt_sub(flt_scale(flt_mul(X, flt_mul(z[i], f)), 2.0), flt_scale(flt_mul(pk, pk), 2.0)),
+                                    half);
+            if (!flt_cfinite(dz[3 * i]) || !flt_cfinite(dz[3 * i + 1]) || !flt_cfinite(dz[3 * i + 2]))
+                dz[3 * i] = dz[3 * i + 1] = dz[3 * i + 2] = flt_c(flt_nan(), 0.0);   /* unusable: flt_pk_at drops them */
         }
     }
     return FLUTTER_OK;
