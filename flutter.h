@@ -2918,7 +2918,9 @@ static int flt_vg_run(flt_kmodel *km, const flt_opts *r, flutter_complex *ws, fl
    followed by continuity of s = u p, never two on one root, MAC where the
    model has vectors, every decay sign change refined and checked) serve
    every model. */
-typedef int (*flt_pkroots_fn)(const void *model, double u, double k, flutter_complex *p, flutter_complex *dp);
+typedef int (*flt_pkroots_fn)(const void *model, double u, double k, flutter_complex *p, double *aux);
+typedef int (*flt_pkdroots_fn)(const void *model, const double *aux, int i, flutter_complex *d);
+#define FLTI_PKAUX 32   /* doubles a model keeps from its roots for their derivatives */
 typedef int (*flt_pkvec_fn)(const void *model, double u, double k, flutter_complex p, flutter_complex *v);
 typedef int (*flt_pknear_fn)(const void *model, double u, double k, flutter_complex *p, flutter_complex *v);
 
@@ -2928,10 +2930,10 @@ typedef struct flt_fvec { float re, im; } flt_fvec;
 
 typedef struct flt_pkmodel {
     const void *model;
-    flt_pkroots_fn roots;   /* where deriv is set, dp (NULL: not wanted) gets dp/dk at fixed u
-                               (dp[3 i]), dp/du at fixed k (dp[3 i + 1]) and d2p/dk2 (dp[3 i + 2])
-                               of each root (NaN where one cannot be had) */
-    int deriv;
+    flt_pkroots_fn roots;   /* all n roots at (u, k); with aux (not NULL) what droots needs */
+    flt_pkdroots_fn droots; /* NULL, or root i's dp/dk at fixed u, dp/du at fixed k and d2p/dk2
+                               into d[0..2] from the aux of its roots call (ENOCONV: none there) */
+    int deriv;              /* droots is set */
     flt_pkvec_fn vec;       /* NULL: continuity of the roots alone */
     flt_pknear_fn near;     /* the one root nearest *p and its shape from the start shape v (inverse
                                iteration), or NULL; ENOCONV sends the caller to roots */
@@ -2990,8 +2992,8 @@ typedef struct flt_pkctx {
    iteration where the mode has a shape to start from, else from all n roots. */
 static int flt_pk_at(flt_pkctx *c, double k, flutter_complex cur)
 {
-    flutter_complex roots[FLTI_NMAX], droots[3 * FLTI_NMAX];
-    double kq = k < c->m->kfloor ? c->m->kfloor : k;
+    flutter_complex roots[FLTI_NMAX], d[3];
+    double kq = k < c->m->kfloor ? c->m->kfloor : k, aux[FLTI_PKAUX];
     int st, i, want_dp = c->m->deriv && k >= c->m->kfloor;
     c->have_dp = 0;
     if (c->vec && c->m->near && c->rank < 0 && c->navoid == 0) {
@@ -3006,16 +3008,16 @@ static int flt_pk_at(flt_pkctx *c, double k, flutter_complex cur)
         if (st != FLUTTER_ENOCONV) return st;
     }
     c->vec_ok = 0;
-    st = c->m->roots(c->m->model, c->u, kq, roots, want_dp ? droots : 0);
+    st = c->m->roots(c->m->model, c->u, kq, roots, want_dp ? aux : 0);
     ++c->evals;
     if (st != FLUTTER_OK) return st;
     i = flt_pk_pick(c->m->n, roots, c->rank, cur, c->avoid, c->navoid);
     if (i < 0) return FLUTTER_ENOCONV;
     c->p = roots[i];
-    if (want_dp && flt_cfinite(droots[3 * i])) {
-        c->dp = droots[3 * i];
-        c->dpu = droots[3 * i + 1];
-        c->dpp = droots[3 * i + 2];
+    if (want_dp && c->m->droots(c->m->model, aux, i, d) == FLUTTER_OK) {
+        c->dp = d[0];
+        c->dpu = d[1];
+        c->dpp = d[2];
         c->have_dp = 1;
     }
     return flt_cfinite(c->p) ? FLUTTER_OK : FLUTTER_ENOCONV;
@@ -5294,20 +5296,28 @@ static int flt_aero_k2(const flt_opts *r, double a, double k, flutter_complex B[
    P'' = -(2 A2 P'^2 + 2 A1' P' + A1'' P + A0'') / D, then p' = P' / (2 p)
    and p'' = (P'' - 2 p'^2) / (2 p). Written out in real arithmetic: this
    is the inner loop of every section p-k solve. */
-static int flt_sec_pkroots(const void *model, double V, double k, flutter_complex *z, flutter_complex *dz)
+/* What the section's p-k roots keep for their derivatives (aux). */
+enum { FLTI_SA_OK, FLTI_SA_K, FLTI_SA_V, FLTI_SA_C, FLTI_SA_B = FLTI_SA_C + 2, FLTI_SA_D1 = FLTI_SA_B + 8,
+       FLTI_SA_D2 = FLTI_SA_D1 + 2, FLTI_SA_DISC = FLTI_SA_D2 + 2, FLTI_SA_P = FLTI_SA_DISC + 2,
+       FLTI_SA_Z = FLTI_SA_P + 4, FLTI_SA_END = FLTI_SA_Z + 4 };
+
+typedef char flt_sec_aux_fits[FLTI_SA_END <= FLTI_PKAUX ? 1 : -1];
+
+static flutter_complex flt_aux_c(const double *aux, int at) { return flt_c(aux[at], aux[at + 1]); }
+static void flt_aux_put(double *aux, int at, flutter_complex z) { aux[at] = z.re; aux[at + 1] = z.im; }
+
+static int flt_sec_pkroots(const void *model, double V, double k, flutter_complex *z, double *aux)
 {
     const flt_sec *s = (const flt_sec *)model;
     const flt_opts *r = s->r;
     double mu = s->mu, g = r->g, mur2 = mu * s->r2, mx = mu * s->x, A2 = mu * mu * (s->r2 - s->x * s->x);
     double iv2 = 1.0 / (V * V), ms = mu * s->s2 * iv2, mr = mur2 * iv2;
     double a = s->a, hm = 0.5 - a, hp = 0.5 + a, qq = 0.25 - a * a, e0 = 0.125 + a * a;
-    double Cr = 0.0, Ci = 0.0, b0r, b0i, b1r, b1i, b2r, b2i, b3r, b3i, d1r, d1i, d2r, d2i;
-    double A1r, A1i, A0r, A0i, qr, qi;
-    flutter_complex d, P[2];
-    int i;
-    if (!r->aero && k >= FLTI_K_FLOOR && flt_finite(k)) {
-        flutter_complex C0;
-        double k2 = k * k, ckr, cki;
+    double b0r, b0i, b1r, b1i, b2r, b2i, b3r, b3i, d1r, d1i, d2r, d2i, A1r, A1i, A0r, A0i, qr, qi;
+    flutter_complex d, P[2], C0 = flt_c(0.0, 0.0);
+    int i, theo = !r->aero && k >= FLTI_K_FLOOR && flt_finite(k);
+    if (theo) {
+        double k2 = k * k, Cr, Ci, ckr, cki;
         FLUTTER_AERO_HOOK(k);
         C0 = flt_theodorsen_model(r, k);
         Cr = C0.re * r->inv_beta;
@@ -5322,18 +5332,12 @@ static int flt_sec_pkroots(const void *model, double V, double k, flutter_comple
         b2i = 2.0 * hp * ckr;
         b3r = e0 * k2 + 2.0 * hp * Cr - 2.0 * qq * cki;
         b3i = -hm * k + 2.0 * hp * Ci + 2.0 * qq * ckr;
-        if (dz) {
-            /* the derivative needs C0 itself: keep it for below */
-            Cr = C0.re;
-            Ci = C0.im;
-        }
     } else {
         flutter_complex B[4];
         int st = flt_aero_k2(r, s->a, k, B);
         if (st != FLUTTER_OK) return st;
         b0r = B[0].re; b0i = B[0].im; b1r = B[1].re; b1i = B[1].im;
         b2r = B[2].re; b2i = B[2].im; b3r = B[3].re; b3i = B[3].im;
-        dz = 0;
     }
     d1r = ms - b0r;
     d1i = g * ms - b0i;
@@ -5355,61 +5359,83 @@ static int flt_sec_pkroots(const void *model, double V, double k, flutter_comple
         if (z[i].im < 0.0) z[i] = flt_c(-z[i].re, -z[i].im);
         if (!flt_cfinite(z[i])) return FLUTTER_ENOCONV;
     }
-    if (dz) {
-        flutter_complex Cpp, Cp = flt_theodorsen_d2(r, k, flt_c(Cr, Ci), &Cpp), wv, kkA1, kkA0, b1, b2, e1, e2;
-        double ib = r->inv_beta, cr = Cr * ib, ci = Ci * ib, cpr = Cp.re * ib, cpi = Cp.im * ib;
-        double cppr = Cpp.re * ib, cppi = Cpp.im * ib, qer = 2.0 * cpr + k * cppr, qei = 2.0 * cpi + k * cppi;
-        double qdr = cr + k * cpr, qdi = ci + k * cpi;   /* q' = C + k C'; i q' = (-qdi, qdr) */
-        double e0r = 2.0 * k + 2.0 * qdi, e0i = -2.0 * qdr;
-        double e1r = -2.0 * a * k - 2.0 * cpr + 2.0 * hm * qdi, e1i = -1.0 - 2.0 * cpi - 2.0 * hm * qdr;
-        double e2r = -2.0 * a * k - 2.0 * hp * qdi, e2i = 2.0 * hp * qdr;
-        double e3r = 2.0 * e0 * k + 2.0 * hp * cpr - 2.0 * qq * qdi, e3i = -hm + 2.0 * hp * cpi + 2.0 * qq * qdr;
-        /* A1' and A0' in k (d1' = -B_hh', d2' = -B_aa'); in V, d1 and d2
-           scale with 1/V^2: d1_V = -2 ms (1 + i g) / V, d2_V likewise */
-        double kA1r = mx * (e1r + e2r) - mu * e3r - mur2 * e0r, kA1i = mx * (e1i + e2i) - mu * e3i - mur2 * e0i;
-        double kA0r = -(e0r * d2r - e0i * d2i + d1r * e3r - d1i * e3i + e1r * b2r - e1i * b2i + b1r * e2r - b1i * e2i);
-        double kA0i = -(e0r * d2i + e0i * d2r + d1r * e3i + d1i * e3r + e1r * b2i + e1i * b2r + b1r * e2i + b1i * e2r);
-        double dv = -2.0 / V, vs = dv * (mu * mr + mur2 * ms);              /* A1_V = vs (1 + i g) */
-        double xr = dv * (ms * d2r + mr * d1r), xi = dv * (ms * d2i + mr * d1i);   /* A0_V = (1 + i g) x */
-        double vA1r = vs, vA1i = g * vs, vA0r = xr - g * xi, vA0i = xi + g * xr;
-        /* B'' from q'' = 2 C' + k C'' (i q'' = (-qei, qer)) */
-        flutter_complex f0 = flt_c(2.0 + 2.0 * qei, -2.0 * qer);
-        flutter_complex f1 = flt_c(-2.0 * a - 2.0 * cppr + 2.0 * hm * qei, -2.0 * cppi - 2.0 * hm * qer);
-        flutter_complex f2 = flt_c(-2.0 * a - 2.0 * hp * qei, 2.0 * hp * qer);
-        flutter_complex f3 = flt_c(2.0 * e0 + 2.0 * hp * cppr - 2.0 * qq * qei, 2.0 * hp * cppi + 2.0 * qq * qer);
-        flutter_complex D1 = flt_c(d1r, d1i), D2 = flt_c(d2r, d2i), E0 = flt_c(e0r, e0i), E3 = flt_c(e3r, e3i);
-        b1 = flt_c(b1r, b1i);
-        b2 = flt_c(b2r, b2i);
-        e1 = flt_c(e1r, e1i);
-        e2 = flt_c(e2r, e2i);
-        kkA1 = flt_sub(flt_scale(flt_add(f1, f2), mx), flt_add(flt_scale(f3, mu), flt_scale(f0, mur2)));
-        /* A0'' = d1'' d2 + 2 d1' d2' + d1 d2'' - (B_ha'' B_ah + 2 B_ha' B_ah' + B_ha B_ah''), d1' = -B_hh' ... */
-        kkA0 = flt_sub(flt_add(flt_scale(flt_mul(E0, E3), 2.0), flt_scale(flt_add(flt_mul(f0, D2), flt_mul(D1, f3)), -1.0)),
-                       flt_add(flt_add(flt_mul(f1, b2), flt_mul(b1, f2)), flt_scale(flt_mul(e1, e2), 2.0)));
-        /* w = 1 / (2 z0 z1 d): the factor is z1 w at the first root, -z0 w at the second */
-        flutter_complex zz = flt_mul(flt_mul(z[0], z[1]), d);
-        wv = flt_div(flt_c(0.5, 0.0), zz);
-        for (i = 0; i < 2; ++i) {
-            /* f = -1 / (2 p D); 1 / (2 p) = -D f and -1 / D = 2 p f */
-            flutter_complex f = i == 0 ? flt_mul(z[1], wv) : flt_mul(z[0], flt_c(-wv.re, -wv.im));
-            flutter_complex pk, Pk, X, half = i == 0 ? flt_mul(d, f) : flt_mul(flt_c(-d.re, -d.im), f);
-            double pr = P[i].re, pi = P[i].im;
-            double ur = kA1r * pr - kA1i * pi + kA0r, ui = kA1r * pi + kA1i * pr + kA0i;
-            double vr = vA1r * pr - vA1i * pi + vA0r, vi = vA1r * pi + vA1i * pr + vA0i;
-            pk = flt_c(ur * f.re - ui * f.im, ur * f.im + ui * f.re);
-            Pk = flt_scale(flt_mul(z[i], pk), 2.0);
-            X = flt_add(flt_add(flt_scale(flt_mul(Pk, Pk), 2.0 * A2), flt_scale(flt_mul(flt_c(kA1r, kA1i), Pk), 2.0)),
-                        flt_add(flt_mul(kkA1, P[i]), kkA0));
-            dz[3 * i] = pk;
-            dz[3 * i + 1] = flt_c(vr * f.re - vi * f.im, vr * f.im + vi * f.re);
-            /* P'' = X (2 p f), p'' = (P'' - 2 p'^2) / (2 p) */
-            dz[3 * i + 2] = flt_mul(flt_sub(flt_scale(flt_mul(X, flt_mul(z[i], f)), 2.0), flt_scale(flt_mul(pk, pk), 2.0)),
-                                    half);
-            if (!flt_cfinite(dz[3 * i]) || !flt_cfinite(dz[3 * i + 1]) || !flt_cfinite(dz[3 * i + 2]))
-                dz[3 * i] = dz[3 * i + 1] = dz[3 * i + 2] = flt_c(flt_nan(), 0.0);   /* unusable: flt_pk_at drops them */
-        }
+    if (aux) {
+        aux[FLTI_SA_OK] = theo;
+        aux[FLTI_SA_K] = k;
+        aux[FLTI_SA_V] = V;
+        flt_aux_put(aux, FLTI_SA_C, C0);
+        flt_aux_put(aux, FLTI_SA_B, flt_c(b0r, b0i));
+        flt_aux_put(aux, FLTI_SA_B + 2, flt_c(b1r, b1i));
+        flt_aux_put(aux, FLTI_SA_B + 4, flt_c(b2r, b2i));
+        flt_aux_put(aux, FLTI_SA_B + 6, flt_c(b3r, b3i));
+        flt_aux_put(aux, FLTI_SA_D1, flt_c(d1r, d1i));
+        flt_aux_put(aux, FLTI_SA_D2, flt_c(d2r, d2i));
+        flt_aux_put(aux, FLTI_SA_DISC, d);
+        flt_aux_put(aux, FLTI_SA_P, P[0]);
+        flt_aux_put(aux, FLTI_SA_P + 2, P[1]);
+        flt_aux_put(aux, FLTI_SA_Z, z[0]);
+        flt_aux_put(aux, FLTI_SA_Z + 2, z[1]);
     }
     return FLUTTER_OK;
+}
+
+/* Root i's dp/dk, dp/dV and d2p/dk2 (dz[0..2]) from what its roots call
+   kept (Theodorsen's aerodynamics above the floor; ENOCONV otherwise). */
+static int flt_sec_pkdroots(const void *model, const double *aux, int i, flutter_complex *dz)
+{
+    const flt_sec *s = (const flt_sec *)model;
+    const flt_opts *r = s->r;
+    double mu = s->mu, g = r->g, mur2 = mu * s->r2, mx = mu * s->x, A2 = mu * mu * (s->r2 - s->x * s->x);
+    double k = aux[FLTI_SA_K], V = aux[FLTI_SA_V], iv2 = 1.0 / (V * V), ms = mu * s->s2 * iv2, mr = mur2 * iv2;
+    double a = s->a, hm = 0.5 - a, hp = 0.5 + a, qq = 0.25 - a * a, e0 = 0.125 + a * a, ib = r->inv_beta;
+    flutter_complex C0 = flt_aux_c(aux, FLTI_SA_C), Cpp, Cp, b1, b2, D1, D2, d, P, z;
+    flutter_complex E0, E1, E2, E3, F0, F1, F2, F3, kA1, kA0, kkA1, kkA0, vA1, vA0, f, half, pk, Pk, X;
+    double cpr, cpi, cppr, cppi, qdr, qdi, qer, qei, dv, vs;
+    if (aux[FLTI_SA_OK] == 0.0) return FLUTTER_ENOCONV;
+    Cp = flt_theodorsen_d2(r, k, C0, &Cpp);
+    cpr = Cp.re * ib; cpi = Cp.im * ib; cppr = Cpp.re * ib; cppi = Cpp.im * ib;
+    qdr = C0.re * ib + k * cpr;   /* q' = C + k C', i q' = (-qdi, qdr) */
+    qdi = C0.im * ib + k * cpi;
+    qer = 2.0 * cpr + k * cppr;   /* q'' = 2 C' + k C'' */
+    qei = 2.0 * cpi + k * cppi;
+    E0 = flt_c(2.0 * k + 2.0 * qdi, -2.0 * qdr);                                   /* B' */
+    E1 = flt_c(-2.0 * a * k - 2.0 * cpr + 2.0 * hm * qdi, -1.0 - 2.0 * cpi - 2.0 * hm * qdr);
+    E2 = flt_c(-2.0 * a * k - 2.0 * hp * qdi, 2.0 * hp * qdr);
+    E3 = flt_c(2.0 * e0 * k + 2.0 * hp * cpr - 2.0 * qq * qdi, -hm + 2.0 * hp * cpi + 2.0 * qq * qdr);
+    F0 = flt_c(2.0 + 2.0 * qei, -2.0 * qer);                                       /* B'' */
+    F1 = flt_c(-2.0 * a - 2.0 * cppr + 2.0 * hm * qei, -2.0 * cppi - 2.0 * hm * qer);
+    F2 = flt_c(-2.0 * a - 2.0 * hp * qei, 2.0 * hp * qer);
+    F3 = flt_c(2.0 * e0 + 2.0 * hp * cppr - 2.0 * qq * qei, 2.0 * hp * cppi + 2.0 * qq * qer);
+    b1 = flt_aux_c(aux, FLTI_SA_B + 2);
+    b2 = flt_aux_c(aux, FLTI_SA_B + 4);
+    D1 = flt_aux_c(aux, FLTI_SA_D1);
+    D2 = flt_aux_c(aux, FLTI_SA_D2);
+    /* d1' = -B_hh', d2' = -B_aa' (and the same for the second derivatives) */
+    kA1 = flt_sub(flt_scale(flt_add(E1, E2), mx), flt_add(flt_scale(E3, mu), flt_scale(E0, mur2)));
+    kA0 = flt_scale(flt_add(flt_add(flt_mul(E0, D2), flt_mul(D1, E3)), flt_add(flt_mul(E1, b2), flt_mul(b1, E2))), -1.0);
+    kkA1 = flt_sub(flt_scale(flt_add(F1, F2), mx), flt_add(flt_scale(F3, mu), flt_scale(F0, mur2)));
+    kkA0 = flt_sub(flt_sub(flt_scale(flt_mul(E0, E3), 2.0), flt_add(flt_mul(F0, D2), flt_mul(D1, F3))),
+                   flt_add(flt_add(flt_mul(F1, b2), flt_mul(b1, F2)), flt_scale(flt_mul(E1, E2), 2.0)));
+    /* in V: d1 and d2 scale with 1/V^2, A1_V = vs (1 + i g), A0_V = (1 + i g) x */
+    dv = -2.0 / V;
+    vs = dv * (mu * mr + mur2 * ms);
+    vA1 = flt_c(vs, g * vs);
+    vA0 = flt_mul(flt_c(1.0, g), flt_add(flt_scale(D2, dv * ms), flt_scale(D1, dv * mr)));
+    d = flt_aux_c(aux, FLTI_SA_DISC);
+    P = flt_aux_c(aux, FLTI_SA_P + 2 * i);
+    z = flt_aux_c(aux, FLTI_SA_Z + 2 * i);
+    /* D = 2 A2 P + A1 is -d at root 0, +d at root 1; f = -1 / (2 p D) */
+    f = flt_div(flt_c(i == 0 ? 0.5 : -0.5, 0.0), flt_mul(z, d));
+    half = flt_mul(i == 0 ? d : flt_c(-d.re, -d.im), f);   /* 1 / (2 p) = -D f */
+    pk = flt_mul(flt_add(flt_mul(kA1, P), kA0), f);
+    dz[0] = pk;
+    dz[1] = flt_mul(flt_add(flt_mul(vA1, P), vA0), f);
+    Pk = flt_scale(flt_mul(z, pk), 2.0);
+    X = flt_add(flt_add(flt_scale(flt_mul(Pk, Pk), 2.0 * A2), flt_scale(flt_mul(kA1, Pk), 2.0)),
+                flt_add(flt_mul(kkA1, P), kkA0));
+    /* P'' = -X / D = 2 p f X, p'' = (P'' - 2 p'^2) / (2 p) */
+    dz[2] = flt_mul(flt_sub(flt_scale(flt_mul(X, flt_mul(z, f)), 2.0), flt_scale(flt_mul(pk, pk), 2.0)), half);
+    return flt_cfinite(dz[0]) && flt_cfinite(dz[1]) && flt_cfinite(dz[2]) ? FLUTTER_OK : FLUTTER_ENOCONV;
 }
 
 /* Wind-off coupled natural frequencies Omega_1 <= Omega_2 of M, K. */
@@ -5434,12 +5460,13 @@ typedef struct flt_sec_models {
 
 /* The p-k model of a section-like system (speeds in b w_alpha, no mode
    shapes): the two-DOF section and the flap section. */
-static void flt_pkmodel_section(flt_pkmodel *pm, const void *model, flt_pkroots_fn roots, int deriv, int n,
-                                const double *wn, const flt_kmodel *km)
+static void flt_pkmodel_section(flt_pkmodel *pm, const void *model, flt_pkroots_fn roots, flt_pkdroots_fn droots,
+                                int n, const double *wn, const flt_kmodel *km)
 {
     pm->model = model;
     pm->roots = roots;
-    pm->deriv = deriv;
+    pm->droots = droots;
+    pm->deriv = droots != 0;
     pm->vec = 0;
     pm->near = 0;
     pm->n = n;
@@ -5456,7 +5483,7 @@ static int flt_sec_pk_setup(const flutter_section *s, const flutter_options *o, 
     if (st != FLUTTER_OK) return st;
     flt_natural_freqs(&x->c, x->om);
     flt_sec_kmodel(&x->c, &x->km);
-    flt_pkmodel_section(&x->pm, &x->c, flt_sec_pkroots, x->r.aero == 0, 2, x->om, &x->km);
+    flt_pkmodel_section(&x->pm, &x->c, flt_sec_pkroots, x->r.aero == 0 ? flt_sec_pkdroots : 0, 2, x->om, &x->km);
     return FLUTTER_OK;
 }
 
@@ -6087,14 +6114,14 @@ FLUTTER_DEF int flutter_flap_vg_table(const flutter_flap_section *s, const flutt
 
 /* The flap section's p-k model: det[P M + (1 + i g) K / V^2 - B(k)] = 0,
    B = k^2 A (finite at k -> 0), a cubic in P = p^2; the roots p with Im p >= 0. */
-static int flt_flap_pkroots(const void *model, double V, double k, flutter_complex *z, flutter_complex *dz)
+static int flt_flap_pkroots(const void *model, double V, double k, flutter_complex *z, double *aux)
 {
     const flt_flap *s = (const flt_flap *)model;
     const flt_opts *r = s->r;
     flutter_complex A[9], E[9], Mc[9], c[4], P[3];
     double kk = k < FLTI_K_FLOOR ? FLTI_K_FLOOR : k, iv2 = 1.0 / (V * V);
     int i, st;
-    (void)dz;   /* no derivatives: deriv = 0 */
+    (void)aux;   /* no derivatives (droots NULL) */
     FLUTTER_AERO_HOOK(kk);
     flt_flap_eval(&s->f, kk, flt_scale(flt_theodorsen_model(r, kk), r->inv_beta), flt_c(0.0, 0.0), A, 0);
     for (i = 0; i < 9; ++i) {
@@ -6710,13 +6737,13 @@ static int flt_modal_D(const flt_modal *c, double U, double k, flutter_complex *
 }
 
 /* The modal p-k model: all roots p = s b / U (Im s >= 0) by QR. */
-static int flt_modal_pkroots(const void *model, double U, double k, flutter_complex *p, flutter_complex *dp)
+static int flt_modal_pkroots(const void *model, double U, double k, flutter_complex *p, double *aux)
 {
     const flt_modal *c = (const flt_modal *)model;
     flutter_complex D[FLTI_NMAX * FLTI_NMAX], LU[FLTI_NMAX * FLTI_NMAX];
     double f = c->m->b / U;
     int i, st = flt_modal_D(c, U, k, D, LU);
-    (void)dp;   /* no derivatives: deriv = 0 */
+    (void)aux;   /* no derivatives (droots NULL) */
     if (st != FLUTTER_OK) return st;
     if ((st = flt_eig(c->n, D, p)) != FLUTTER_OK) return st;
     for (i = 0; i < c->n; ++i) {
@@ -6815,6 +6842,7 @@ static int flt_modal_pk_setup(const flutter_modal *m, const flutter_options *o, 
     flt_modal_kmodel(&x->c, &x->km);
     x->pm.model = &x->c;
     x->pm.roots = flt_modal_pkroots;
+    x->pm.droots = 0;
     x->pm.deriv = 0;
     x->pm.vec = flt_modal_pkvec;
     x->pm.near = flt_modal_pknear;
