@@ -3237,8 +3237,8 @@ static int flt_pk_at_speed(const flt_pkmodel *m, const flt_opts *r, double u, fl
    its shape vc[i] at the last speed (into vt[i]): the mode that came from
    farther gives a shared root up and takes the nearest other. z[i] = u p on
    return; *shared if two modes still hold one root. Each mode to loose in
-   k (the tolerance for a table row, 1e-6 for a sweep point) but to the
-   tolerance where its decay is within 10 loose of zero (relative to |p|) or
+   k (the tolerance for a table row, 1e-6 for a sweep point, 1e-4 where a
+   sweep ends) but to the tolerance where its decay is within 10 loose of zero (relative to |p|) or
    two modes are within 10 loose (at least 1e-4) of one root. */
 static void flt_fvec_get(int n, const flt_fvec *f, flutter_complex *v)
 {
@@ -3741,7 +3741,9 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
         /* start from the extrapolated root: two or three iterations fewer */
         for (i = 0; i < n; ++i) g[i] = pred[i].im < 0.0 ? zc[i] : pred[i];
         if (at_t) g[iT] = sT;
-        if ((st = flt_pk_trial(m, r, ut, g, loose, vc, vt, zt, dzt, it, &shared)) != FLUTTER_OK) return st;
+        /* where the sweep ends only signs and continuity are wanted: 1e-4 */
+        st = flt_pk_trial(m, r, ut, g, at_t && loose < 1e-4 ? 1e-4 : loose, vc, vt, zt, dzt, it, &shared);
+        if (st != FLUTTER_OK) return st;
         if (vc && !shared) flt_pk_mac(n, vc, zt, dzt, vt);
         if (flt_pk_doubtful(n, jp >= 0 ? zp : 0, up, zc, uc, zt, ut, pred, shared, &worst) && jt - jc > 1) {
             step = flt_pk_next_step(order, worst, (ut - uc) / dv, jt - jc, 1);
