@@ -18,6 +18,7 @@
 #include "test_statespace.c"
 #include "test_sensitivity.c"
 #include "test_flap.c"
+#include "test_pkengine.c"
 
 int main(int argc, char **argv)
 {
@@ -41,6 +42,7 @@ int main(int argc, char **argv)
     test_statespace();
     test_sensitivity();
     test_flap();
+    test_pkengine();
     if (label) printf("%s: ", label);
     printf("%d passed, %d failed\n", T.passed, T.failed);
     return T.failed ? 1 : 0;
