@@ -43,18 +43,23 @@
                                    re-solves of a shared root.
      flutter_pk_method             I (2 + 4 A) + 2 (I + 3 + I (I + 1)):
                                    the two modes at v_min, then four per
-                                   attempted step, A <= 2 P + 4 attempts (a
-                                   rejected step halves the step length,
-                                   1..16, an accepted one at most doubles
-                                   it and advances at least one grid step);
+                                   attempted step, A <= 3 P + 9 attempts (a
+                                   rejected step shrinks to at most 0.7 of
+                                   itself, 1..32 grid steps, an accepted one
+                                   at most doubles it and advances at least
+                                   one grid step: at most 1.94 P + 8
+                                   rejections; one more where the K onset is
+                                   not confirmed on arrival);
                                    at the bracketing step, per mode, the
                                    K-method refinement (2 roots + Brent + 1)
                                    and, if that misses, Brent on V whose
                                    every step (and the final one) is a p-k
                                    iteration of at most I evaluations;
                                    with Theodorsen's aerodynamics, a K-method
-                                   solve first (its bound) and at most 8
-                                   landmark trials of 4 I.
+                                   solve first (its bound), a second for the
+                                   landmarks where its onset is not
+                                   confirmed, and at most 8 landmark trials
+                                   of 4 I.
      flutter_match_point,          at most I inner solves (K-method or
      flutter_sdof_match_point      one-DOF), each starting with the one
                                    evaluation at exactly k_max: the stream
@@ -487,7 +492,7 @@ static void wb_sections(void)
                 static const double V[6] = { 0.05, 0.5, 1.0, 2.0, 2.2, 8.0 };
                 flutter_mode modes[12];
                 flutter_point p;
-                double I = (double)r.I, A = 2.0 * (double)r.P + 4.0;
+                double I = (double)r.I, A = 3.0 * (double)r.P + 9.0;
                 for (n = 0; n < 6; ++n) {
                     wb_reset_cb();
                     wb_start();
@@ -503,7 +508,7 @@ static void wb_sections(void)
                 st = flutter_pk_method(s, &o, &p);
                 wb_check(F_PKM, st,
                          I * (2.0 + 4.0 * A) + 2.0 * (I + 3.0 + I * (I + 1.0)) + 8.0 * 4.0 * I
-                             + (double)(r.N + 1) + WB_K_PER_INTERVAL(r.I) * 2.0 * (double)r.N, 0);
+                             + 2.0 * ((double)(r.N + 1) + WB_K_PER_INTERVAL(r.I) * 2.0 * (double)r.N), 0);
             }
         }
 }
