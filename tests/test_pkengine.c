@@ -88,7 +88,7 @@ static void test_pk_engine_roots(const pe_row *rows, int n)
         flutter_complex z[2], d[3];
         double aux[FLTI_PKAUX], scale;
         int i, best = 0, st;
-        char buf[512];
+        char buf[3072];
         s.a = r->a; s.e = r->e; s.mu = r->mu; s.r2 = r->r2; s.sigma = r->sigma;
         pe_options(r->approx, r->g, r->mach, &o);
         if (!CHECK(flt_section_setup(&s, &o, &c, &ro) == FLUTTER_OK)) continue;
@@ -127,7 +127,7 @@ static void test_pk_engine_fallback(const pe_flutter *fl, int n)
         flutter_options o;
         flutter_point p;
         int st;
-        char buf[512];
+        char buf[3072];
         s.a = x->a; s.e = x->e; s.mu = x->mu; s.r2 = x->r2; s.sigma = x->sigma;
         pe_options(x->approx, x->g, x->mach, &o);
         o.v_max = x->v_max;
