@@ -3167,7 +3167,7 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double tol, doub
                root's second-order value at k + dh is the answer, without
                evaluating there (not while avoiding other modes' roots,
                which are told apart only where they were evaluated). */
-            double dk = knext - k, hh = 1.0 + 0.5 * dk * c.dpp.im / (fd - 1.0), dh = dk, est = FLTI_HUGE;
+            double dk = knext - k, hh = 1.0 + 0.5 * dk * c.dpp.im / (fd - 1.0), dh, est = FLTI_HUGE;
             if (hh >= 0.5 && hh <= 2.0 && dk != 0.0) {
                 dh = dk / hh;
                 est = 10.0 * (dh - dk) * (dh - dk) / FLUTTER_FABS(dk);
