@@ -439,8 +439,9 @@
          The first instability: the static divergence speed (as
          flutter_divergence) where it lies in [v_min, v_max] before every
          flutter onset (out->divergence = 1, freq = k = 0), else the lowest
-         flutter onset of the speed sweep. The sweep (the one p-k engine of
-         the section and modal p-k) walks the v_points grid from v_min; a
+         flutter onset of the speed sweep, which ends there. The sweep (the
+         one p-k engine of the section and modal p-k) walks the v_points
+         grid from v_min; a
          step is doubtful where a mode's root misses its prediction by 0.3
          of the distance to the nearest other mode, two modes take one root,
          or a decay may cross zero and come back inside it, and a doubtful
@@ -459,7 +460,7 @@
          followed arrives there (to 1e-6), stable before, and no other mode
          changed sign in the step, that crossing is the answer, and no hump
          in the K range can lie below it. Otherwise (not confirmed, below
-         v_min, or the K solve starts unstable) the sweep goes on over the
+         v_min, or the K solve starts unstable or fails) the sweep goes on over the
          K-method's crossing list and gives every hump narrower than 32
          speed steps a look at its middle speed. Where a decay crosses zero
          the point p = ik is refined as the K-method crossing it is (Newton
@@ -3182,12 +3183,13 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double tol, doub
             }
         }
         k = knext;
-        if (to_floor && kn <= 1e-3 * flt_abs(cur) && it < r->max_iter) {
+        if (to_floor && kn <= 1e-2 * flt_abs(cur) && it < r->max_iter) {
             /* A nearly real root heading for k = 0, an aperiodic root's
                fixed point, which may repel (Im p(k) > k for every small k):
                the iterates would creep away from it. A root still real to
                1e-3 at the floor is aperiodic to the model's resolution:
-               take it, with Im p = 0. */
+               take it, with Im p = 0. (Looked at once the step puts the
+               fixed point there and the root is real to 1e-2.) */
             if ((st = flt_pk_at(&c, m->kfloor, cur)) != FLUTTER_OK) return st;
             if (FLUTTER_FABS(c.p.im) <= 1e-3 * flt_abs(c.p))
                 return flt_pk_done(&c, res, flt_c(c.p.re, 0.0), it + 1, m->kfloor, 1);
@@ -3622,8 +3624,8 @@ FLTI_NOINLINE static int flt_pk_marks(const flt_pkmodel *m, const flt_opts *r, d
    there, instead of bracketing and refining the onset itself. *use:
    FLTI_PKT_AT (*x the target, above u0 and within v_max), FLTI_PKT_NONE (no
    K onset up to v_max: nothing to look for), FLTI_PKT_MARKS (below u0, an
-   unstable start, or no cheap K branches with hump marks wanted: the landmarks
-   instead; flt_pk_marks decides). */
+   unstable start, a K solve that did not converge, or no cheap K branches
+   with hump marks wanted: the landmarks instead; flt_pk_marks decides). */
 enum { FLTI_PKT_NONE, FLTI_PKT_AT, FLTI_PKT_MARKS };
 
 FLTI_NOINLINE static int flt_pk_target(const flt_pkmodel *m, const flt_opts *r, double u0, flt_cross *x, int *use)
@@ -3634,7 +3636,9 @@ FLTI_NOINLINE static int flt_pk_target(const flt_pkmodel *m, const flt_opts *r, 
     *use = FLTI_PKT_MARKS;
     if (!m->km || !m->km->deriv || m->km->n > 2) return FLUTTER_OK;
     flt_sink_init(&w);
-    if ((st = flt_k_solve(m->km, r, &w, ws)) != FLUTTER_OK) return st;
+    /* a K solve that fails (its pruned search can meet a refinement the
+       crossing list does not) leaves the decision to the landmarks' solve */
+    if ((st = flt_k_solve(m->km, r, &w, ws)) != FLUTTER_OK) return st == FLUTTER_ENOCONV ? FLUTTER_OK : st;
     if (w.unstable_start) return FLUTTER_OK;
     if (!w.have_best || w.best.speed > r->v_max * m->uref) {
         *use = FLTI_PKT_NONE;
@@ -3685,10 +3689,11 @@ static int flt_pk_predict(int n, int have_p, double up, const flutter_complex *z
    took a root already unstable) is not a flutter point; *lost is the speed
    of the first such jump or of two modes left on one root (FLTI_HUGE if
    none), where the sweep stops. The method (want_all 0) stops at the first
-   onset; vc, vt hold n x n shapes for the MAC check when the model has
-   them. */
+   onset, and at the first speed at or past u_stop (the divergence speed;
+   FLTI_HUGE for none); vc, vt hold n x n shapes for the MAC check when the
+   model has them. */
 static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, int want_all, flt_fvec *vc,
-                        flt_fvec *vt, double *lost)
+                        flt_fvec *vt, double u_stop, double *lost)
 {
     flutter_complex zc[FLTI_NMAX], zt[FLTI_NMAX], zp[FLTI_NMAX], pred[FLTI_NMAX], g[FLTI_NMAX], p, sT;
     flutter_complex dzc[FLTI_NMAX], dzt[FLTI_NMAX], dzp[FLTI_NMAX];
@@ -3721,7 +3726,7 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
         if (use == FLTI_PKT_MARKS && (st = flt_pk_marks(m, r, marks, &nmarks)) != FLUTTER_OK) return st;
     }
     sT = use == FLTI_PKT_AT ? flt_c(0.0, xT.speed * xT.k) : flt_c(0.0, 0.0);
-    while (jc < r->v_points) {
+    while (jc < r->v_points && !(uc >= u_stop)) {
         int jt = jc + step < r->v_points ? jc + step : r->v_points, at_t = 0;
         double ut = flt_sweep_v(r, jt) * m->uref;
         if (use == FLTI_PKT_AT && ut >= xT.speed) {
@@ -5627,7 +5632,8 @@ static int flt_pk_method_run(const flt_pkmodel *pm, const flt_opts *r, double vd
     double lost;
     int st;
     flt_sink_init(&w);
-    if ((st = flt_pk_sweep(pm, r, &w, 0, 0, 0, &lost)) != FLUTTER_OK) return st;
+    /* nothing past the divergence speed can be the first instability */
+    if ((st = flt_pk_sweep(pm, r, &w, 0, 0, 0, vd * pm->uref, &lost)) != FLUTTER_OK) return st;
     if ((st = flt_pk_first(&w, lost, vd, r->v_min, r->v_max, &best)) != FLUTTER_OK) return st;
     flt_point_from(&best, out);
     return FLUTTER_OK;
@@ -6964,7 +6970,7 @@ static int flt_modal_pk_solve(const flutter_modal *m, const flutter_options *o, 
     flt_fvec vc[FLTI_NMAX * FLTI_NMAX], vt[FLTI_NMAX * FLTI_NMAX];
     int st = flt_modal_pk_setup(m, o, x);
     if (st != FLUTTER_OK) return st;
-    return flt_pk_sweep(&x->pm, &x->r, w, want_all, vc, vt, lost);
+    return flt_pk_sweep(&x->pm, &x->r, w, want_all, vc, vt, FLTI_HUGE, lost);
 }
 
 FLUTTER_DEF int flutter_modal_pk_method(const flutter_modal *m, const flutter_options *o,

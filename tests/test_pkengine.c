@@ -7,7 +7,10 @@
    - flutter_pk_method on sections whose sweep, in 0.8.1, does not confirm
      the K-method's onset on its first arrival there and goes on over the
      crossing list and the landmarks (the path the test populations rarely
-     take): the answer is still the K-method's lowest onset in the range. */
+     take): the answer is still the K-method's lowest onset in the range;
+     one whose K-method solve fails while its crossing list does not; and
+     one whose first instability is divergence after a mode has gone
+     aperiodic (the sweep ends at V_D). */
 
 typedef struct pe_row {
     int approx;
@@ -17,8 +20,8 @@ typedef struct pe_row {
 typedef struct pe_flutter {
     char name[32];
     int approx;
-    double mach, a, e, mu, r2, sigma, g, v_max, VF, WF, kF;
-    int v_points;
+    double mach, a, e, mu, r2, sigma, g, v_max, k_max, VF, WF, kF;
+    int v_points, k_points, divergence;   /* divergence: a divergence row (VF = V_D, default options) */
 } pe_flutter;
 
 static void pe_options(int approx, double g, double mach, flutter_options *o)
@@ -54,7 +57,7 @@ static int pe_read(pe_row *rows, int max, int *nrows, pe_flutter *fl, int fmax, 
             r->dk[0] = ps_num(w[13]); r->dk[1] = ps_num(w[14]);
             r->dV[0] = ps_num(w[15]); r->dV[1] = ps_num(w[16]);
             r->dkk[0] = ps_num(w[17]); r->dkk[1] = ps_num(w[18]);
-        } else if (nw == 16 && strcmp(w[0], "flutter") == 0 && *nfl < fmax) {
+        } else if (nw == 18 && strcmp(w[0], "flutter") == 0 && *nfl < fmax) {
             pe_flutter *x = &fl[(*nfl)++];
             snprintf(x->name, sizeof x->name, "%s", w[1]);
             x->approx = strcmp(w[2], "approx") == 0;
@@ -62,7 +65,20 @@ static int pe_read(pe_row *rows, int max, int *nrows, pe_flutter *fl, int fmax, 
             x->a = ps_num(w[4]); x->e = ps_num(w[5]); x->mu = ps_num(w[6]); x->r2 = ps_num(w[7]);
             x->sigma = ps_num(w[8]); x->g = ps_num(w[9]); x->v_max = ps_num(w[10]);
             x->v_points = (int)ps_num(w[11]);
-            x->VF = ps_num(w[13]); x->WF = ps_num(w[14]); x->kF = ps_num(w[15]);
+            x->k_max = ps_num(w[12]);
+            x->k_points = (int)ps_num(w[13]);
+            x->VF = ps_num(w[15]); x->WF = ps_num(w[16]); x->kF = ps_num(w[17]);
+            x->divergence = 0;
+        } else if (nw == 9 && strcmp(w[0], "divergence") == 0 && *nfl < fmax) {
+            pe_flutter *x = &fl[(*nfl)++];
+            snprintf(x->name, sizeof x->name, "%s", w[1]);
+            x->approx = strcmp(w[2], "approx") == 0;
+            x->mach = x->g = 0.0;
+            x->a = ps_num(w[3]); x->e = ps_num(w[4]); x->mu = ps_num(w[5]); x->r2 = ps_num(w[6]);
+            x->sigma = ps_num(w[7]);
+            x->v_max = 10.0; x->v_points = 200; x->k_max = 1.0; x->k_points = 200;
+            x->VF = ps_num(w[8]); x->WF = x->kF = 0.0;
+            x->divergence = 1;
         }
     }
     fclose(f);
@@ -132,14 +148,21 @@ static void test_pk_engine_fallback(const pe_flutter *fl, int n)
         pe_options(x->approx, x->g, x->mach, &o);
         o.v_max = x->v_max;
         o.v_points = x->v_points;
+        o.k_max = x->k_max;
+        o.k_points = x->k_points;
         st = flutter_pk_method(&s, &o, &p);
-        snprintf(buf, sizeof buf, "%s: flutter_pk_method status %d V %.15g (want %.15g, Omega %.15g, k %.15g)",
-                 x->name, st, st == FLUTTER_OK ? p.speed : 0.0, x->VF, x->WF, x->kF);
-        test_report(st == FLUTTER_OK && !p.divergence && p.onset && fabs(p.speed - x->VF) <= 1e-10 * x->VF
-                        && fabs(p.freq - x->WF) <= 1e-9 * x->WF && fabs(p.k - x->kF) <= 1e-9 * x->kF,
-                    __FILE__, __LINE__, buf);
+        snprintf(buf, sizeof buf, "%s: flutter_pk_method status %d V %.15g divergence %d (want %.15g, Omega %.15g, k %.15g)",
+                 x->name, st, st == FLUTTER_OK ? p.speed : 0.0, st == FLUTTER_OK ? p.divergence : -1, x->VF, x->WF,
+                 x->kF);
+        if (x->divergence)
+            test_report(st == FLUTTER_OK && p.divergence && fabs(p.speed - x->VF) <= 1e-10 * x->VF, __FILE__,
+                        __LINE__, buf);
+        else
+            test_report(st == FLUTTER_OK && !p.divergence && p.onset && fabs(p.speed - x->VF) <= 1e-10 * x->VF
+                            && fabs(p.freq - x->WF) <= 1e-9 * x->WF && fabs(p.k - x->kF) <= 1e-9 * x->kF,
+                        __FILE__, __LINE__, buf);
     }
-    CHECK(n >= 5);
+    CHECK(n >= 7);
 }
 
 static void test_pkengine(void)
