@@ -439,9 +439,10 @@
          The first instability: the static divergence speed (as
          flutter_divergence) where it lies in [v_min, v_max] before every
          flutter onset (out->divergence = 1, freq = k = 0), else the lowest
-         flutter onset of the speed sweep, which ends there. The sweep (the
-         one p-k engine of the section and modal p-k) walks the v_points
-         grid from v_min; a
+         flutter onset of the speed sweep (which stops at the divergence
+         speed: nothing past it can be the first instability). The sweep
+         (the one p-k engine of the section and modal p-k) walks the
+         v_points grid from v_min; a
          step is doubtful where a mode's root misses its prediction by 0.3
          of the distance to the nearest other mode, two modes take one root,
          or a decay may cross zero and come back inside it, and a doubtful
