@@ -2965,7 +2965,6 @@ typedef struct flt_pkmodel {
     flt_pkroots_fn roots;   /* all n roots at (u, k); with aux (not NULL) what droots needs */
     flt_pkdroots_fn droots; /* NULL, or root i's dp/dk at fixed u, dp/du at fixed k and d2p/dk2
                                into d[0..2] from the aux of its roots call (ENOCONV: none there) */
-    int deriv;              /* droots is set */
     flt_pkvec_fn vec;       /* NULL: continuity of the roots alone */
     flt_pknear_fn near;     /* the one root nearest *p and its shape from the start shape v (inverse
                                iteration), or NULL; ENOCONV sends the caller to roots */
@@ -3026,7 +3025,7 @@ static int flt_pk_at(flt_pkctx *c, double k, flutter_complex cur)
 {
     flutter_complex roots[FLTI_NMAX], d[3];
     double kq = k < c->m->kfloor ? c->m->kfloor : k, aux[FLTI_PKAUX];
-    int st, i, want_dp = c->m->deriv && k >= c->m->kfloor;
+    int st, i, want_dp = c->m->droots && k >= c->m->kfloor;
     c->have_dp = 0;
     if (c->vec && c->m->near && c->rank < 0 && c->navoid == 0) {
         flutter_complex pn = cur;
@@ -3066,19 +3065,24 @@ static int flt_pk_h(void *user, double k, double *fx)
 }
 
 /* The p-k iteration's next k for the fixed point k = F(k), F(k) = kn:
-   with F'(k) (fd, a model with dp/dk) Newton's step on h(k) = F(k) - k;
-   without, a secant step on h once two iterates exist (the plain step
-   converges linearly, 10 to 20 steps to 1e-12, and crawls where F' is
-   near 1; the secant takes 4 to 6, Newton 2 to 3, Halley 1 to 2); the plain step where
-   either would leave the neighbourhood. *to_floor: the step puts the fixed
-   point at or below twice the aerodynamics' floor, where an aperiodic
-   root's k = 0 lies. *newton: the step taken is Newton's. */
-static double flt_pk_next_k(int it, double k, double kn, const double *fd, double kfloor, double *kprev,
-                            double *hprev, int *to_floor, int *newton)
+   with F'(k) (fd, a model with dp/dk) Newton's step on h(k) = F(k) - k,
+   and with F''(k) too (fdd) Halley's, dh = dk / (1 + dk h'' / (2 h')),
+   cubic; without, a secant step on h once two iterates exist (the plain
+   step converges linearly, 10 to 20 steps to 1e-12, and crawls where F'
+   is near 1; the secant takes 4 to 6, Newton 2 to 3, Halley 1 to 2); the
+   plain step where either would leave the neighbourhood. *to_floor:
+   Newton's or the secant's step puts the fixed point at or below twice
+   the aerodynamics' floor, where an aperiodic root's k = 0 lies. *est:
+   the error of Halley's step, about the square of its second-order term
+   over the step, (dh - dk)^2 / dk, times 10 for the unknown third
+   derivative (FLTI_HUGE where no Halley step was taken). */
+static double flt_pk_next_k(int it, double k, double kn, const double *fd, const double *fdd, double kfloor,
+                            double *kprev, double *hprev, int *to_floor, double *est)
 {
     double hk = kn - k, knext = kn, ks = 0.0;
     int have = 0;
-    *to_floor = *newton = 0;
+    *to_floor = 0;
+    *est = FLTI_HUGE;
     if (fd) {
         if (*fd != 1.0) { ks = k - hk / (*fd - 1.0); have = 1; }
     } else if (it > 1 && hk != *hprev) {
@@ -3088,8 +3092,16 @@ static double flt_pk_next_k(int it, double k, double kn, const double *fd, doubl
     if (have) {
         *to_floor = ks <= 2.0 * kfloor;
         if (ks > 0.0 && FLUTTER_FABS(ks - kn) <= 0.5 * (FLUTTER_FABS(k) + FLUTTER_FABS(kn))) {
+            double dk = ks - k, hh;
             knext = ks;
-            *newton = fd != 0;
+            if (fd && fdd && dk != 0.0) {
+                hh = 1.0 + 0.5 * dk * *fdd / (*fd - 1.0);
+                if (hh >= 0.5 && hh <= 2.0 && k + dk / hh > 0.0) {
+                    double dh = dk / hh;
+                    *est = 10.0 * (dh - dk) * (dh - dk) / FLUTTER_FABS(dk);
+                    knext = k + dh;
+                }
+            }
         }
     }
     *kprev = k;
@@ -3149,8 +3161,8 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double tol, doub
     c.m = m; c.u = u; c.rank = rank; c.avoid = avoid; c.navoid = navoid; c.evals = 0; c.guess = p0;
     c.vec = vec; c.vec_ok = 0; c.dp = c.dpu = c.dpp = flt_c(0.0, 0.0); c.have_dp = 0;
     for (it = 1; it <= cap; ++it) {
-        double kn, fd, knext;
-        int to_floor, newton;
+        double kn, fd, fdd, knext, est;
+        int to_floor;
         if ((st = flt_pk_at(&c, k, cur)) != FLUTTER_OK) return st;
         kn = c.p.im;
         cur = c.p;
@@ -3160,28 +3172,18 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double tol, doub
                                floor || FLUTTER_FABS(kn - k) <= r->tol * FLUTTER_FABS(kn));
         }
         fd = c.dp.im;
-        knext = flt_pk_next_k(it, k, kn, c.have_dp ? &fd : 0, m->kfloor, &kprev, &hprev, &to_floor, &newton);
-        if (newton) {
-            /* With p'' (h'' = Im p''), Halley's step dh = dk / (1 + dk h'' /
-               (2 h')), cubic. Its error is about the square of its
-               second-order term over the step, (dh - dk)^2 / dk (times 10
-               for the unknown third derivative): within the tolerance, the
-               root's second-order value at k + dh is the answer, without
-               evaluating there (not while avoiding other modes' roots,
-               which are told apart only where they were evaluated). */
-            double dk = knext - k, hh = 1.0 + 0.5 * dk * c.dpp.im / (fd - 1.0), dh, est = FLTI_HUGE;
-            if (hh >= 0.5 && hh <= 2.0 && dk != 0.0) {
-                dh = dk / hh;
-                est = 10.0 * (dh - dk) * (dh - dk) / FLUTTER_FABS(dk);
-                if (k + dh > 0.0) knext = k + dh;
-                else est = FLTI_HUGE;
-            }
-            if (navoid == 0 && est <= tol * knext) {
-                dh = knext - k;
-                c.dp = flt_add(c.dp, flt_scale(c.dpp, dh));   /* the slope at knext */
-                return flt_pk_done(&c, res, flt_add(cur, flt_scale(flt_add(c.dp, flt_scale(c.dpp, -0.5 * dh)), dh)),
-                                   it, knext, est <= r->tol * knext);
-            }
+        fdd = c.dpp.im;
+        knext = flt_pk_next_k(it, k, kn, c.have_dp ? &fd : 0, c.have_dp ? &fdd : 0, m->kfloor, &kprev, &hprev,
+                              &to_floor, &est);
+        if (navoid == 0 && est <= tol * knext) {
+            /* Halley's step within the tolerance: the root's second-order
+               value at knext is the answer, without evaluating there (not
+               while avoiding other modes' roots, which are told apart
+               only where they were evaluated) */
+            double dh = knext - k;
+            c.dp = flt_add(c.dp, flt_scale(c.dpp, dh));   /* the slope at knext */
+            return flt_pk_done(&c, res, flt_add(cur, flt_scale(flt_add(c.dp, flt_scale(c.dpp, -0.5 * dh)), dh)),
+                               it, knext, est <= r->tol * knext);
         }
         k = knext;
         if (to_floor && kn <= 1e-2 * flt_abs(cur) && it < r->max_iter) {
@@ -3227,6 +3229,31 @@ static int flt_pk_mode(const flt_pkmodel *m, const flt_opts *r, double tol, doub
         c.vec_ok = 0;
         return flt_pk_done(&c, res, c.p, cap + c.evals - used, kr, tol <= r->tol);
     }
+}
+
+/* A mode at a sweep point: to loose in k, then to the tolerance where its
+   decay is within 10 loose (at least 1e-5) of zero relative to |p|, so
+   that its sign is known. */
+static int flt_pk_mode_signed(const flt_pkmodel *m, const flt_opts *r, double loose, double u, int rank,
+                              flutter_complex p0, flutter_complex *vec, flt_pkres *res)
+{
+    double zero = loose > 1e-6 ? 100.0 * loose * loose : 1e-10;
+    int st = flt_pk_mode(m, r, loose, u, rank, p0, 0, 0, vec, res);
+    if (st == FLUTTER_OK && !res->exact && res->p.re * res->p.re <= zero * flt_abs2(res->p))
+        st = flt_pk_mode(m, r, r->tol, u, rank, res->p, 0, 0, vec, res);
+    return st;
+}
+
+/* The squared distance from z[i] to the nearest other of n roots. */
+static double flt_pk_sep2(int n, const flutter_complex *z, int i)
+{
+    double sep = FLTI_HUGE;
+    int q;
+    for (q = 0; q < n; ++q) {
+        double d = q == i ? FLTI_HUGE : flt_abs2(flt_sub(z[i], z[q]));
+        if (d < sep) sep = d;
+    }
+    return sep;
 }
 
 /* Two modes on one root (s within 1e-7 relative). */
@@ -3295,18 +3322,13 @@ static int flt_pk_trial(const flt_pkmodel *m, const flt_opts *r, double u, const
 {
     flutter_complex others[FLTI_NMAX], v[FLTI_NMAX], *pv = vc ? v : 0, dzs[FLTI_NMAX];
     flt_pkres x;
-    double zero = loose > 1e-6 ? 100.0 * loose * loose : 1e-10, near = loose > 1e-5 ? 10.0 * loose : 1e-4;
+    double near = loose > 1e-5 ? 10.0 * loose : 1e-4;
     int n = m->n, i, q, st, pass, exact[FLTI_NMAX];
     if (loose < r->tol) loose = r->tol;
     *shared = 0;
     for (i = 0; i < n; ++i) {
         if (vc) flt_fvec_get(n, &vc[i * n], v);
-        st = flt_pk_mode(m, r, loose, u, -1, flt_scale(g[i], 1.0 / u), 0, 0, pv, &x);
-        if (st != FLUTTER_OK) return st;
-        if (!x.exact && x.p.re * x.p.re <= zero * flt_abs2(x.p)) {
-            /* a decay near zero: its sign to the tolerance */
-            if ((st = flt_pk_mode(m, r, r->tol, u, -1, x.p, 0, 0, pv, &x)) != FLUTTER_OK) return st;
-        }
+        if ((st = flt_pk_mode_signed(m, r, loose, u, -1, flt_scale(g[i], 1.0 / u), pv, &x)) != FLUTTER_OK) return st;
         z[i] = flt_scale(x.p, u);
         dzs[i] = x.dsdu;
         it[i] = x.iterations;
@@ -3366,18 +3388,11 @@ static int flt_pk_doubtful(int n, const flutter_complex *zp, double up, const fl
                            const flutter_complex *zt, double ut, const flutter_complex *pred, int shared,
                            double *worst)
 {
-    int i, q, doubt = shared;
+    int i, doubt = shared;
     *worst = 0.0;
     for (i = 0; i < n; ++i) {
-        double sep = FLTI_HUGE, dc = zc[i].re, dt = zt[i].re, miss;
-        for (q = 0; q < n; ++q) {
-            double d;
-            if (q == i) continue;
-            d = flt_abs2(flt_sub(zc[i], zc[q]));
-            if (d < sep) sep = d;
-            d = flt_abs2(flt_sub(zt[i], zt[q]));
-            if (d < sep) sep = d;
-        }
+        double sep = flt_pk_sep2(n, zc, i), dc = zc[i].re, dt = zt[i].re, miss, s1 = flt_pk_sep2(n, zt, i);
+        if (s1 < sep) sep = s1;
         miss = flt_abs2(flt_sub(zt[i], pred[i]));
         if (miss > *worst * sep) *worst = sep > 0.0 ? miss / sep : FLTI_HUGE;
         if (miss > 0.09 * sep) doubt = 1;
@@ -3597,7 +3612,7 @@ FLTI_NOINLINE static int flt_pk_marks(const flt_pkmodel *m, const flt_opts *r, d
     flutter_complex ws[FLTI_KSLOTS * 4];
     flutter_point pts[2 * FLTI_PK_MARKS];
     flt_sink w;
-    double wide = (r->v_max - r->v_min) / (double)r->v_points * (double)(m->deriv ? 2 * FLTI_COARSE : FLTI_COARSE)
+    double wide = (r->v_max - r->v_min) / (double)r->v_points * (double)(m->droots ? 2 * FLTI_COARSE : FLTI_COARSE)
                   * m->uref;
     int st, i, q;
     *nmarks = 0;
@@ -3708,12 +3723,11 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
     *lost = FLTI_HUGE;
     if (!m->vec) vc = vt = 0;
     for (i = 0; i < n; ++i) {
-        /* to 1e-6 as a sweep point, to the tolerance where the decay is near zero */
-        flutter_complex v[FLTI_NMAX];
-        st = flt_pk_mode(m, r, loose, uc, i, flt_c(0.0, m->wn[i] / uc), 0, 0, vc ? v : 0, &x0);
-        if (st == FLUTTER_OK && !x0.exact && x0.p.re * x0.p.re <= 1e-10 * flt_abs2(x0.p))
-            st = flt_pk_mode(m, r, r->tol, uc, i, x0.p, 0, 0, vc ? v : 0, &x0);
-        if (st != FLUTTER_OK) return st;
+        /* to 1e-6 as a sweep point, to the tolerance where the decay is near
+           zero; v, the shape, is written before it is read (rank >= 0) */
+        flutter_complex v[FLTI_NMAX] = { { 0.0, 0.0 } };
+        if ((st = flt_pk_mode_signed(m, r, loose, uc, i, flt_c(0.0, m->wn[i] / uc), vc ? v : 0, &x0)) != FLUTTER_OK)
+            return st;
         if (vc) flt_fvec_put(n, v, &vc[i * n]);
         p = x0.p;
         it[i] = x0.iterations;
@@ -3733,21 +3747,22 @@ static int flt_pk_sweep(const flt_pkmodel *m, const flt_opts *r, flt_sink *w, in
         if (use == FLTI_PKT_AT && ut >= xT.speed) {
             /* the step reaches the K onset: its root there is known, so a
                step that cannot follow the mode to it is halved unsolved */
-            double sep = FLTI_HUGE, miss;
-            int q;
+            double sep, miss;
             ut = xT.speed;
             at_t = 1;
             order = flt_pk_predict(n, jp >= 0, up, zp, dzp, uc, zc, dzc, ut, pred);
             iT = 0;
             for (i = 1; i < n; ++i)
                 if (flt_abs2(flt_sub(pred[i], sT)) < flt_abs2(flt_sub(pred[iT], sT))) iT = i;
-            for (i = 0; i < n; ++i)
-                for (q = 0; q < n; ++q) {
-                    double d = q == i ? FLTI_HUGE : flt_abs2(flt_sub(zc[i], zc[q]));
-                    if (d < sep) sep = d;
-                    d = q == iT ? FLTI_HUGE : flt_abs2(flt_sub(sT, pred[q]));
-                    if (d < sep) sep = d;
-                }
+            /* the separation as the doubt test will see it: the modes now,
+               and the target beside the others' predictions */
+            for (i = 0; i < n; ++i) g[i] = pred[i];
+            g[iT] = sT;
+            sep = flt_pk_sep2(n, g, iT);
+            for (i = 0; i < n; ++i) {
+                double d = flt_pk_sep2(n, zc, i);
+                if (d < sep) sep = d;
+            }
             miss = flt_abs2(flt_sub(sT, pred[iT]));
             if (jt - jc > 1 && miss > 0.09 * sep) {
                 step = flt_pk_next_step(order, miss / sep, (ut - uc) / dv, jt - jc, 1);
@@ -3888,7 +3903,7 @@ static int flt_pk_follow(const flt_pkmodel *m, const flt_opts *r, double u0, con
 {
     flutter_complex zc[FLTI_NMAX];
     double uc = u0, span = u1 - u0, h = span, hmin = span / (double)(1 << FLTI_FOLLOW_DEPTH);
-    int shared, st, i, q, n = m->n, trials = 0;
+    int shared, st, i, n = m->n, trials = 0;
     for (i = 0; i < n; ++i) zc[i] = z0[i];
     while (uc != u1) {
         double ut = FLUTTER_FABS(u1 - uc) <= FLUTTER_FABS(h) * (1.0 + 1e-12) ? u1 : uc + h;
@@ -3897,15 +3912,8 @@ static int flt_pk_follow(const flt_pkmodel *m, const flt_opts *r, double u0, con
         if ((st = flt_pk_trial(m, r, ut, zc, r->tol, 0, 0, z1, 0, it, &shared)) != FLUTTER_OK) return st;
         doubt = shared;
         for (i = 0; i < n && !doubt; ++i) {
-            double sep = FLTI_HUGE;
-            for (q = 0; q < n; ++q) {
-                double d;
-                if (q == i) continue;
-                d = flt_abs2(flt_sub(zc[i], zc[q]));
-                if (d < sep) sep = d;
-                d = flt_abs2(flt_sub(z1[i], z1[q]));
-                if (d < sep) sep = d;
-            }
+            double sep = flt_pk_sep2(n, zc, i), s1 = flt_pk_sep2(n, z1, i);
+            if (s1 < sep) sep = s1;
             if (flt_abs2(flt_sub(z1[i], zc[i])) > 0.09 * sep) doubt = 1;
         }
         if (doubt && FLUTTER_FABS(h) > FLUTTER_FABS(hmin) * (1.0 + 1e-12)) {
@@ -4156,10 +4164,13 @@ static flutter_complex flt_theodorsen_dk(const flt_opts *r, double k, flutter_co
     }
 }
 
-/* dC/dk and d2C/dk2 (*C2). Exact: with R = H0/H1, R' = -1 - R^2 + R/k, so
-   C = 1 / (1 + i R) gives C' = -i C^2 R' and C'' = -i (2 C C' R' + C^2 R''),
-   R'' = -2 R R' + R'/k - R/k^2. The approximation N/D: C'' = (N'' D - N
-   D'') / D^2 - 2 D' C' / D. */
+/* dC/dk and d2C/dk2 (*C2), for the p-k engine's Halley steps. Exact:
+   with R = H0/H1, R' = -1 - R^2 + R/k, so C = 1 / (1 + i R) gives C' =
+   -i C^2 R' and C'' = -i (2 C C' R' + C^2 R''), R'' = -2 R R' + R'/k -
+   R/k^2. The approximation N/D: C'' = (N'' D - N D'') / D^2 - 2 D' C' / D.
+   C' is written here again rather than taken from flt_theodorsen_dk:
+   sharing it (through a helper or a NULL C2) cost the K engine's hot path
+   8 to 19 instructions a call, at a target it meets by 82. */
 static flutter_complex flt_theodorsen_d2(const flt_opts *r, double k, flutter_complex C, flutter_complex *C2)
 {
     if (r->theodorsen == FLUTTER_THEODORSEN_APPROX) {
@@ -5505,7 +5516,6 @@ static void flt_pkmodel_section(flt_pkmodel *pm, const void *model, flt_pkroots_
     pm->model = model;
     pm->roots = roots;
     pm->droots = droots;
-    pm->deriv = droots != 0;
     pm->vec = 0;
     pm->near = 0;
     pm->n = n;
@@ -6883,7 +6893,6 @@ static int flt_modal_pk_setup(const flutter_modal *m, const flutter_options *o, 
     x->pm.model = &x->c;
     x->pm.roots = flt_modal_pkroots;
     x->pm.droots = 0;
-    x->pm.deriv = 0;
     x->pm.vec = flt_modal_pkvec;
     x->pm.near = flt_modal_pknear;
     x->pm.n = x->c.n;

@@ -118,17 +118,22 @@ static void test_pk_engine_roots(const pe_row *rows, int n)
         test_report(pe_close(z[best], r->p[0], r->p[1], scale, 1e-12), __FILE__, __LINE__, buf);
         st = flt_sec_pkdroots(&c, aux, best, d);
         if (!CHECK(st == FLUTTER_OK)) continue;
-        /* each derivative against the size of its own row (its value and the root over k or V) */
-        snprintf(buf, sizeof buf, "dp/dk at V %g k %g: %.12g%+.12gi, want %.12g%+.12gi", r->V, r->k, d[0].re,
-                 d[0].im, r->dk[0], r->dk[1]);
-        test_report(pe_close(d[0], r->dk[0], r->dk[1], 1e-3 * scale / r->k, 1e-9), __FILE__, __LINE__, buf);
-        snprintf(buf, sizeof buf, "dp/dV at V %g k %g: %.12g%+.12gi, want %.12g%+.12gi", r->V, r->k, d[1].re,
-                 d[1].im, r->dV[0], r->dV[1]);
-        test_report(pe_close(d[1], r->dV[0], r->dV[1], 1e-3 * scale / r->V, 1e-9), __FILE__, __LINE__, buf);
-        snprintf(buf, sizeof buf, "d2p/dk2 at V %g k %g: %.12g%+.12gi, want %.12g%+.12gi", r->V, r->k, d[2].re,
-                 d[2].im, r->dkk[0], r->dkk[1]);
-        test_report(pe_close(d[2], r->dkk[0], r->dkk[1], 1e-3 * scale / (r->k * r->k), 1e-8), __FILE__, __LINE__,
-                    buf);
+        /* each derivative against the size of its own row (its value and
+           the root over k, V or k^2); tolerances 1e-9, 1e-9, 1e-8 */
+        {
+            static const char *const what[3] = { "dp/dk", "dp/dV", "d2p/dk2" };
+            const double *want[3] = { r->dk, r->dV, r->dkk };
+            double size[3], tol[3] = { 1e-9, 1e-9, 1e-8 };
+            int q;
+            size[0] = 1e-3 * scale / r->k;
+            size[1] = 1e-3 * scale / r->V;
+            size[2] = 1e-3 * scale / (r->k * r->k);
+            for (q = 0; q < 3; ++q) {
+                snprintf(buf, sizeof buf, "%s at V %g k %g: %.12g%+.12gi, want %.12g%+.12gi", what[q], r->V, r->k,
+                         d[q].re, d[q].im, want[q][0], want[q][1]);
+                test_report(pe_close(d[q], want[q][0], want[q][1], size[q], tol[q]), __FILE__, __LINE__, buf);
+            }
+        }
         ++checked;
     }
     CHECK(checked >= 14);
